@@ -1,0 +1,49 @@
+cmake_minimum_required(VERSION 3.22)
+project(adam VERSION 0.1.0 LANGUAGES CXX)
+
+# [options]
+option(ADAM_BUILD_TESTS "Build the test suite" ON)
+option(ADAM_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
+option(ADAM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+# [flags] one interface target carries the project's warning and determinism flags
+add_library(adam_flags INTERFACE)
+target_compile_options(adam_flags INTERFACE
+  -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wimplicit-fallthrough
+  # results must not depend on whether the compiler fuses a*b+c
+  -ffp-contract=off -fno-fast-math)
+# GCC 12 reports false -Wrestrict overlaps inside std::string concatenation (GCC PR 105329)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  target_compile_options(adam_flags INTERFACE -Wno-restrict)
+endif()
+if(ADAM_WARNINGS_AS_ERRORS)
+  target_compile_options(adam_flags INTERFACE -Werror)
+endif()
+if(ADAM_SANITIZE)
+  target_compile_options(adam_flags INTERFACE
+    -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  target_link_options(adam_flags INTERFACE -fsanitize=address,undefined)
+endif()
+
+# [dependencies] all from Debian packages
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(CLI11 REQUIRED)
+
+# [subsystems] one library each; arrows point one way (see tests/layering_test.cpp)
+add_subdirectory(src/core)
+add_subdirectory(src/robot)
+add_subdirectory(src/script)
+add_subdirectory(src/app)
+
+if(ADAM_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

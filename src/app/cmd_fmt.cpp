@@ -1,0 +1,38 @@
+#include <ostream>
+
+#include "app/commands.h"
+#include "app/files.h"
+#include "script/script.h"
+
+namespace adam::app {
+
+int run_fmt(const FmtOptions& options, std::ostream& out, std::ostream& err) {
+  const auto text = read_text_file(options.file);
+  if (!text) {
+    err << core::format_all(text.diagnostics());
+    return kExitInvalid;
+  }
+  const auto canonical = script::format(*text, options.file);
+  if (!canonical) {
+    err << core::format_all(canonical.diagnostics());
+    return kExitInvalid;
+  }
+  if (options.check) {
+    if (*canonical == *text) return kExitOk;
+    err << options.file << ": not in canonical form (run 'adam fmt -i " << options.file << "')\n";
+    return kExitInvalid;
+  }
+  if (!options.in_place) {
+    out << *canonical;
+    return kExitOk;
+  }
+  if (*canonical == *text) return kExitOk;
+  const auto written = write_text_file(options.file, *canonical);
+  if (!written) {
+    err << core::format_all(written.diagnostics());
+    return kExitInvalid;
+  }
+  return kExitOk;
+}
+
+}  // namespace adam::app

@@ -1,0 +1,28 @@
+#pragma once
+// The `adam` subcommands. Each returns the process exit code: 0 ok, 1 invalid input
+// (bad file, bad robot, failed run), 2 bad usage (handled by the CLI layer).
+
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+namespace adam::app {
+
+enum ExitCode { kExitOk = 0, kExitInvalid = 1, kExitUsage = 2 };
+
+struct CheckOptions {
+  std::vector<std::string> files;
+};
+int run_check(const CheckOptions& options, std::ostream& out, std::ostream& err);
+
+struct FmtOptions {
+  std::string file;
+  bool in_place = false;  ///< rewrite the file instead of printing it
+  bool check = false;     ///< only report whether the file is canonical
+};
+int run_fmt(const FmtOptions& options, std::ostream& out, std::ostream& err);
+
+/// Parses argv and runs the chosen command.
+int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& err);
+
+}  // namespace adam::app

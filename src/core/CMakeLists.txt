@@ -1,0 +1,8 @@
+add_library(adam_core STATIC
+  diagnostic.cpp
+  math.cpp
+  numbers.cpp
+  rng.cpp
+  atomic_file.cpp)
+target_include_directories(adam_core PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(adam_core PUBLIC adam_flags Eigen3::Eigen)

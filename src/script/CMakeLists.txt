@@ -1,0 +1,7 @@
+add_library(adam_script STATIC
+  detail/lexer.cpp
+  parser.cpp
+  build.cpp
+  printer.cpp
+  script.cpp)
+target_link_libraries(adam_script PUBLIC adam_robot)

@@ -1,0 +1,369 @@
+#include "script/parser.h"
+
+#include <cmath>
+
+#include "core/numbers.h"
+
+namespace adam::script {
+
+using detail::Tok;
+using detail::Token;
+
+namespace {
+
+struct SyntaxError {};     // unwinds to the nearest recovery point
+struct TooManyErrors {};   // unwinds to the top
+
+bool is_top_keyword(Tok k) { return k == Tok::kw_part || k == Tok::kw_body || k == Tok::kw_control; }
+bool is_field(Tok k) { return k == Tok::kw_amplitude || k == Tok::kw_frequency || k == Tok::kw_phase; }
+
+class Parser {
+ public:
+  Parser(detail::Lexed lexed, const std::string& file)
+      : m_tokens(std::move(lexed.tokens)), m_file(file), m_diags(std::move(lexed.diagnostics)) {
+    m_doc.comments = std::move(lexed.comments);
+    for (const auto& t : m_tokens) m_doc.blank_before_token.push_back(t.blank_before);
+    m_errors = static_cast<int>(m_diags.size());
+  }
+
+  core::Result<Document> run() {
+    try {
+      if (m_errors >= kMaxErrors) throw TooManyErrors{};
+      file();
+    } catch (const TooManyErrors&) {
+      m_diags.push_back(core::error_at(m_file, peek().line, peek().column,
+                                       "too many errors (" + std::to_string(kMaxErrors) + "), stopping"));
+    }
+    if (core::has_errors(m_diags)) return m_diags;
+    return std::move(m_doc);
+  }
+
+ private:
+  // [tokens]
+  const Token& peek(std::size_t ahead = 0) const {
+    return m_tokens[std::min(m_pos + ahead, m_tokens.size() - 1)];
+  }
+  int index() const { return static_cast<int>(m_pos); }
+  bool at(Tok k) const { return peek().kind == k; }
+  const Token& take() {
+    const Token& t = m_tokens[m_pos];
+    if (m_pos + 1 < m_tokens.size()) ++m_pos;
+    return t;
+  }
+  static Loc loc(const Token& t) { return {t.line, t.column}; }
+
+  // [errors]
+  void report(const Token& t, std::string message) { report_at(loc(t), std::move(message)); }
+  void report_at(Loc where, std::string message) {
+    m_diags.push_back(core::error_at(m_file, where.line, where.column, std::move(message)));
+    if (++m_errors >= kMaxErrors) throw TooManyErrors{};
+  }
+  [[noreturn]] void fail(const std::string& expected) {
+    // one syntax error per token: the recovery that follows may meet it again
+    if (m_pos != m_last_error_pos) {
+      m_last_error_pos = m_pos;
+      report(peek(), "expected " + expected + ", found " + detail::describe(peek()));
+    }
+    throw SyntaxError{};
+  }
+  const Token& expect(Tok k) {
+    if (!at(k)) fail(detail::spelling(k));
+    return take();
+  }
+
+  std::string name(const char* what) {
+    if (at(Tok::name)) return std::string(take().text);
+    std::string expected = std::string("a name for the ") + what;
+    if (peek().kind == Tok::face) expected += " (face names are reserved)";
+    else if (peek().kind >= Tok::kw_robot) expected += " (keywords are reserved)";
+    fail(expected);
+  }
+
+  double number(const char* what) {
+    if (!at(Tok::number)) fail(std::string("a number for ") + what);
+    const Token& t = take();
+    if (t.malformed) return 0.0;  // the lexer has said so
+    const auto value = core::parse_double(t.text);
+    if (!value) {
+      report(t, std::string(what) + " " + std::string(t.text) + " is too large for a number");
+      return 0.0;
+    }
+    return *value;
+  }
+
+  // [recovery]
+  // skips the rest of a broken attachment: to the next face or '}' of this block
+  void sync_block() {
+    int depth = 0;
+    while (!at(Tok::end) && !is_top_keyword(peek().kind)) {
+      const Tok k = peek().kind;
+      // an attachment starts at a face that is not the child face after '->'
+      const bool starts_attach = k == Tok::face && m_pos != m_last_error_pos && m_tokens[m_pos - 1].kind != Tok::arrow;
+      if (depth == 0 && (k == Tok::rbrace || starts_attach)) return;
+      if (k == Tok::lbrace) ++depth;
+      if (k == Tok::rbrace) --depth;
+      take();
+    }
+  }
+  void sync_top() {
+    if (m_pos == m_last_error_pos && !at(Tok::end) && !is_top_keyword(peek().kind)) take();
+    while (!at(Tok::end) && !is_top_keyword(peek().kind)) take();
+  }
+  void sync_control() {
+    if (m_pos == m_last_error_pos && !at(Tok::end) && !at(Tok::rbrace) && !is_top_keyword(peek().kind)) take();
+    while (!at(Tok::end) && !is_top_keyword(peek().kind) && !at(Tok::rbrace)) {
+      const Tok k = peek().kind;
+      const bool after_dot = m_pos > 0 && m_tokens[m_pos - 1].kind == Tok::dot;
+      if (k == Tok::kw_default || ((k == Tok::name || k == Tok::star) && !after_dot)) return;
+      take();
+    }
+  }
+
+  // [grammar]
+  void file() {
+    try {
+      if (!at(Tok::kw_robot)) fail("'robot' and the robot's name at the start of the file");
+      const int first = index();
+      take();
+      m_doc.name_loc = loc(peek());
+      m_doc.name = name("robot");
+      m_doc.header = {first, index() - 1};
+    } catch (const SyntaxError&) {
+      sync_top();
+    }
+    bool has_body = false;
+    while (!at(Tok::end)) {
+      try {
+        const Token& t = peek();
+        if (t.kind == Tok::kw_part) {
+          if (has_body) report(t, "parts must be declared before the body");
+          part();
+        } else if (t.kind == Tok::kw_body) {
+          if (has_body) report(t, "a robot has one body; found a second 'body'");
+          has_body = true;
+          body();
+        } else if (t.kind == Tok::kw_control) {
+          if (!has_body) report(t, "the control section comes after the body");
+          if (m_doc.has_control) report(t, "a robot has one control section; found a second 'control'");
+          control();
+        } else {
+          fail(has_body ? "'control' or end of file" : "'part' or 'body'");
+        }
+      } catch (const SyntaxError&) {
+        sync_top();
+      }
+    }
+    if (!has_body) report(peek(), "expected 'body', found end of file");
+  }
+
+  void part() {
+    Part p;
+    p.header.first = index();
+    take();
+    p.name_loc = loc(peek());
+    p.name = name("part");
+    expect(Tok::lbrace);
+    p.header.last = index() - 1;
+    p.root = node("part root");
+    p.close = {index(), index()};
+    if (!at(Tok::rbrace)) fail("'}' to close part '" + p.name + "'");
+    take();
+    m_doc.parts.push_back(std::move(p));
+  }
+
+  void body() {
+    m_doc.body_loc = loc(peek());
+    m_doc.body_header.first = index();
+    take();
+    expect(Tok::lbrace);
+    m_doc.body_header.last = index() - 1;
+    m_doc.body = node("body root");
+    m_doc.body_close = {index(), index()};
+    if (!at(Tok::rbrace)) fail("'}' to close the body");
+    take();
+  }
+
+  Node node(const char* where) {
+    if (at(Tok::kw_module)) return module();
+    if (at(Tok::kw_use)) return use();
+    fail(std::string("'module' or 'use' for the ") + where);
+  }
+
+  Node use() {
+    Node n;
+    n.is_use = true;
+    n.header.first = index();
+    take();
+    n.part_loc = loc(peek());
+    n.part = name("part to use");
+    expect(Tok::kw_as);
+    n.name_loc = loc(peek());
+    n.name = name("part instance");
+    n.header.last = index() - 1;
+    return n;
+  }
+
+  Node module() {
+    Node n;
+    n.header.first = index();
+    take();
+    n.name_loc = loc(peek());
+    n.name = name("module");
+    switch (peek().kind) {
+      case Tok::kw_rigid: n.kind = robot::Kind::rigid; break;
+      case Tok::kw_elastic: n.kind = robot::Kind::elastic; break;
+      case Tok::kw_powered: n.kind = robot::Kind::powered; break;
+      default: fail("the joint kind 'rigid', 'elastic' or 'powered'");
+    }
+    take();
+    if (at(Tok::kw_angle)) {
+      take();
+      n.angle_loc = loc(peek());
+      const Token& t = peek();
+      n.angle = number("the angle");
+      if (!t.malformed && !(n.angle >= -robot::kMaxAngle && n.angle <= robot::kMaxAngle))
+        report(t, "angle " + std::string(t.text) + " outside [-90, 90]");
+    }
+    n.header.last = index() - 1;
+    if (!at(Tok::lbrace)) return n;
+    take();
+    n.header.last = index() - 1;
+    while (!at(Tok::rbrace)) {
+      if (at(Tok::end) || is_top_keyword(peek().kind)) fail("'}' to close module '" + n.name + "'");
+      try {
+        n.children.push_back(attach());
+      } catch (const SyntaxError&) {
+        sync_block();
+      }
+    }
+    if (n.children.empty()) {
+      n.header.last = index();  // "{}" is dropped in print; keep its comments on this line
+    } else {
+      n.close = {index(), index()};
+    }
+    take();
+    return n;
+  }
+
+  int face(Loc& where) {
+    if (!at(Tok::face)) fail("a face P0-P9");
+    where = loc(peek());
+    return take().text[1] - '0';
+  }
+
+  Attach attach() {
+    Attach a;
+    a.first_token = index();
+    if (!at(Tok::face)) fail("a face P0-P9 to attach to, or '}'");
+    a.parent_face = face(a.parent_face_loc);
+    expect(Tok::arrow);
+    a.child_face = face(a.child_face_loc);
+    if (at(Tok::kw_orient)) {
+      take();
+      a.orient_loc = loc(peek());
+      if (!at(Tok::number)) fail("an orient 0-3");
+      const Token& t = take();
+      const auto value = core::parse_double(t.text);
+      if (t.malformed) {
+        // the lexer has said so
+      } else if (t.text.find_first_of(".eE") != std::string_view::npos || !value || *value != std::floor(*value)) {
+        report(t, "orient must be a whole number 0-3, found " + std::string(t.text));
+      } else if (*value < 0 || *value > 3) {
+        report(t, "orient " + std::string(t.text) + " outside [0, 3]");
+      } else {
+        a.orient = static_cast<int>(*value);
+      }
+    }
+    expect(Tok::colon);
+    a.node = node("attached node");
+    return a;
+  }
+
+  void control() {
+    m_doc.has_control = true;
+    m_doc.control_header.first = index();
+    take();
+    expect(Tok::lbrace);
+    m_doc.control_header.last = index() - 1;
+    while (!at(Tok::rbrace)) {
+      if (at(Tok::end) || is_top_keyword(peek().kind)) fail("'}' to close the control section");
+      try {
+        m_doc.control.push_back(setting());
+      } catch (const SyntaxError&) {
+        sync_control();
+      }
+    }
+    m_doc.control_close = {index(), index()};
+    take();
+  }
+
+  Setting setting() {
+    Setting s;
+    s.span.first = index();
+    s.loc = loc(peek());
+    if (at(Tok::kw_default)) {
+      take();
+      s.is_default = true;
+    } else {
+      while (true) {
+        if (at(Tok::name) || at(Tok::star)) {
+          s.selector.emplace_back(take().text);
+        } else {
+          fail(s.selector.empty() ? "'default', a module path or '*' to start a setting, or '}'"
+                                  : "a name or '*' after '.'");
+        }
+        if (!at(Tok::dot)) break;
+        take();
+      }
+    }
+    while (is_field(peek().kind)) {
+      FieldValue f;
+      const Tok k = take().kind;
+      f.field = k == Tok::kw_amplitude ? Field::amplitude : k == Tok::kw_frequency ? Field::frequency : Field::phase;
+      const char* what = k == Tok::kw_amplitude ? "amplitude" : k == Tok::kw_frequency ? "frequency" : "phase";
+      f.loc = loc(peek());
+      const Token& t = peek();
+      f.value = number(what);
+      if (!t.malformed && f.field != Field::phase && f.value < 0)
+        report(t, std::string(what) + " " + std::string(t.text) + " outside [0, inf)");
+      s.fields.push_back(f);
+    }
+    s.span.last = index() - 1;
+    // a name followed by a number is a misspelt field, not the next setting
+    if (at(Tok::name) && peek(1).kind == Tok::number) {
+      m_last_error_pos = m_pos;
+      report(peek(), "unknown field '" + std::string(peek().text) + "': expected 'amplitude', 'frequency' or 'phase'");
+      throw SyntaxError{};
+    }
+    if (!at(Tok::rbrace) && !at(Tok::kw_default) && !at(Tok::name) && !at(Tok::star) && !at(Tok::end) &&
+        !is_top_keyword(peek().kind))
+      fail("'amplitude', 'frequency', 'phase', the next setting or '}'");
+    return s;
+  }
+
+  std::vector<Token> m_tokens;
+  std::size_t m_pos = 0;
+  std::size_t m_last_error_pos = static_cast<std::size_t>(-1);
+  const std::string& m_file;
+  core::Diagnostics m_diags;
+  int m_errors = 0;
+  Document m_doc;
+};
+
+}  // namespace
+
+core::Result<Document> parse(std::string_view text, const std::string& file) {
+  return Parser(detail::lex(text, file), file).run();
+}
+
+std::string selector_text(const Setting& setting) {
+  if (setting.is_default) return "default";
+  std::string out;
+  for (const auto& seg : setting.selector) {
+    if (!out.empty()) out += ".";
+    out += seg;
+  }
+  return out;
+}
+
+}  // namespace adam::script

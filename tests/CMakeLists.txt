@@ -1,0 +1,27 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# one test executable per subsystem; tests may include src/ internals (detail/)
+function(adam_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE adam_flags GTest::gtest_main ${ADAM_TEST_LIBS})
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+  target_compile_definitions(${name} PRIVATE
+    ADAM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    ADAM_BINARY="$<TARGET_FILE:adam>")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+endfunction()
+
+set(ADAM_TEST_LIBS adam_core)
+adam_test(core_tests core/rng_test.cpp core/numbers_test.cpp core/math_test.cpp core/atomic_file_test.cpp)
+
+set(ADAM_TEST_LIBS adam_robot)
+adam_test(robot_tests robot/module_test.cpp robot/assemble_test.cpp robot/validate_test.cpp)
+
+set(ADAM_TEST_LIBS adam_script)
+adam_test(script_tests script/parse_test.cpp script/print_test.cpp script/malformed_test.cpp
+  script/roundtrip_test.cpp)
+
+set(ADAM_TEST_LIBS adam_app)
+adam_test(app_tests app/cli_test.cpp app/examples_test.cpp layering_test.cpp)
+add_dependencies(app_tests adam)

@@ -1,0 +1,127 @@
+#include <gtest/gtest.h>
+
+#include "script/script_testing.h"
+
+namespace adam::script {
+namespace {
+
+using testing::load_ok;
+
+std::string fmt(const std::string& text) {
+  auto r = format(text, "test.adam");
+  EXPECT_TRUE(r.ok()) << core::format_all(r.diagnostics());
+  return r.ok() ? *r : std::string();
+}
+
+TEST(Print, CanonicalLayout) {
+  const std::string messy =
+      "robot   r part leg{module hip powered{P5->P0 orient 1:module shin powered angle -30.0}}\n"
+      "body{module spine rigid{P1 -> P0 orient 0 : use leg as fl P2->P0 orient 1:use leg as fr}}\n"
+      "control{default frequency 1.0 *.hip amplitude 35 fr.hip phase 180}";
+  const std::string want = R"(robot r
+
+part leg {
+  module hip powered {
+    P5 -> P0 orient 1 : module shin powered angle -30
+  }
+}
+
+body {
+  module spine rigid {
+    P1 -> P0 : use leg as fl
+    P2 -> P0 orient 1 : use leg as fr
+  }
+}
+
+control {
+  default frequency 1
+  *.hip amplitude 35
+  fr.hip phase 180
+}
+)";
+  EXPECT_EQ(fmt(messy), want);
+  EXPECT_EQ(fmt(want), want);
+}
+
+TEST(Print, CommentsAndBlankLinesStay) {
+  const std::string text = R"(# A robot.
+# Two lines about it.
+
+robot r  # trailing on the header
+
+# about the body
+body {
+  module a rigid {  # a is the root
+    # before b
+    P5 -> P0 : module b rigid  # b
+
+    # after a blank line
+    P1 -> P0 : module c rigid
+    # last in the block
+  }
+}
+# the end
+)";
+  EXPECT_EQ(fmt(text), text);
+}
+
+TEST(Print, CommentsMoveToTheirLineInCanonicalForm) {
+  const std::string text = "robot r body { # opens\nmodule a rigid # a\n{} }  # closes\n";
+  const std::string want = "robot r\n\nbody {  # opens\n  module a rigid  # a\n}  # closes\n";
+  EXPECT_EQ(fmt(text), want);
+  EXPECT_EQ(fmt(want), want);
+}
+
+TEST(Print, EmptyBracesAndZeroOrientAreDropped) {
+  EXPECT_EQ(fmt("robot r body { module a rigid angle 0 { } }"), "robot r\n\nbody {\n  module a rigid\n}\n");
+}
+
+TEST(Print, RobotWithoutPartsUsesDefaultNames) {
+  const Loaded l = load_ok(R"(robot walker
+body {
+  module spine rigid {
+    P1 -> P0 orient 1 : module hip powered angle -12.5
+    P5 -> P0 : module tail elastic angle 20
+  }
+}
+control { hip amplitude 35 phase 90 }
+)");
+  const std::string want = R"(# fitness 1.25 m
+robot walker
+
+body {
+  module m0 rigid {
+    P1 -> P0 orient 1 : module m1 powered angle -12.5
+    P5 -> P0 : module m2 elastic angle 20
+  }
+}
+
+control {
+  m1 amplitude 35 frequency 1 phase 90
+}
+)";
+  EXPECT_EQ(print_robot(l.robot, {"fitness 1.25 m"}), want);
+  // and it reads back as the same robot
+  EXPECT_TRUE(robot::identical(load_ok(want).robot, l.robot));
+  EXPECT_EQ(fmt(want), want);
+}
+
+TEST(Print, NoControlSectionWithoutPoweredModules) {
+  robot::Robot r;
+  r.name = "brick";
+  r.modules.resize(1);
+  EXPECT_EQ(print_robot(r), "robot brick\n\nbody {\n  module m0 rigid\n}\n");
+}
+
+TEST(Print, ValidNames) {
+  EXPECT_TRUE(is_valid_name("best_12"));
+  EXPECT_TRUE(is_valid_name("_x"));
+  EXPECT_FALSE(is_valid_name("12"));
+  EXPECT_FALSE(is_valid_name("angle"));
+  EXPECT_FALSE(is_valid_name("P3"));
+  EXPECT_FALSE(is_valid_name("a-b"));
+  EXPECT_FALSE(is_valid_name(""));
+}
+
+}  // namespace
+}  // namespace adam::script
