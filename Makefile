@@ -6,8 +6,10 @@ JOBS    ?= $(shell nproc)
 ADAM    := $(BUILD)/adam
 
 # Debian packages needed to build and run; the tests need a few more
-PACKAGES      := cmake make g++ pkg-config libeigen3-dev libcli11-dev libgtest-dev
-TEST_PACKAGES := $(PACKAGES)
+PACKAGES      := cmake make g++ pkg-config libeigen3-dev libcli11-dev libtomlplusplus-dev \
+                 nlohmann-json3-dev libode-dev libosmesa6-dev libopencv-dev libpng-dev ffmpeg \
+                 libkainjow-mustache-dev libgtest-dev libbenchmark-dev
+TEST_PACKAGES := $(PACKAGES) chromium
 
 # installs what `dpkg -s` does not know, in one apt-get call (sudo when not root)
 define install_missing
