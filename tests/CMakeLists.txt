@@ -23,5 +23,9 @@ adam_test(script_tests script/parse_test.cpp script/print_test.cpp script/malfor
   script/roundtrip_test.cpp)
 
 set(ADAM_TEST_LIBS adam_app)
-adam_test(app_tests app/cli_test.cpp app/examples_test.cpp layering_test.cpp)
+adam_test(app_tests app/cli_test.cpp app/examples_test.cpp app/config_test.cpp app/simulate_test.cpp layering_test.cpp)
 add_dependencies(app_tests adam)
+
+set(ADAM_TEST_LIBS adam_sim adam_script)
+adam_test(sim_tests sim/physics_test.cpp sim/episode_test.cpp sim/controller_test.cpp sim/settings_test.cpp)
+target_link_libraries(sim_tests PRIVATE PkgConfig::ODE)

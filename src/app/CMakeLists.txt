@@ -3,8 +3,14 @@ add_library(adam_app STATIC
   files.cpp
   cmd_check.cpp
   cmd_fmt.cpp
+  cmd_simulate.cpp
+  config.cpp
+  trajectory_csv.cpp
   cli.cpp)
-target_link_libraries(adam_app PUBLIC adam_script CLI11::CLI11)
+find_package(tomlplusplus REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+target_link_libraries(adam_app PUBLIC adam_script adam_sim CLI11::CLI11 tomlplusplus::tomlplusplus
+  nlohmann_json::nlohmann_json)
 target_compile_definitions(adam_app PRIVATE ADAM_VERSION="${PROJECT_VERSION}")
 
 add_executable(adam main.cpp)

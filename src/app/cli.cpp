@@ -22,6 +22,16 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
   auto* in_place = fmt_cmd->add_flag("-i,--in-place", fmt.in_place, "Rewrite the file instead of printing it");
   fmt_cmd->add_flag("--check", fmt.check, "Only check: exit 1 if the file is not in canonical form")->excludes(in_place);
 
+  SimulateOptions simulate;
+  auto* sim_cmd = app.add_subcommand("simulate", "Simulate a robot and print the distance it travels");
+  sim_cmd->add_option("robot", simulate.robot, "Robot script (.adam)")->required();
+  sim_cmd->add_option("--config", simulate.config, "Config file (TOML) whose [simulation] section sets the physics");
+  sim_cmd->add_option("--seconds", simulate.seconds, "Length of the timed phase in s (overrides the config)");
+  sim_cmd->add_flag("--json", simulate.json, "Print the result as one JSON object");
+  sim_cmd->add_option("--trajectory", simulate.trajectory, "Write every cube's pose per frame to this CSV file");
+  sim_cmd->add_option("--fps", simulate.fps, "Frames per second of recordings")->check(CLI::Range(1.0, 1000.0))
+      ->capture_default_str();
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -30,6 +40,7 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
   }
   if (check_cmd->parsed()) return run_check(check, out, err);
   if (fmt_cmd->parsed()) return run_fmt(fmt, out, err);
+  if (sim_cmd->parsed()) return run_simulate(simulate, out, err);
   return kExitUsage;
 }
 

@@ -3,6 +3,7 @@
 // (bad file, bad robot, failed run), 2 bad usage (handled by the CLI layer).
 
 #include <iosfwd>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -21,6 +22,16 @@ struct FmtOptions {
   bool check = false;     ///< only report whether the file is canonical
 };
 int run_fmt(const FmtOptions& options, std::ostream& out, std::ostream& err);
+
+struct SimulateOptions {
+  std::string robot;
+  std::string config;             ///< TOML file with a [simulation] section; empty = defaults
+  std::optional<double> seconds;  ///< overrides simulation.seconds
+  bool json = false;
+  std::string trajectory;         ///< CSV output path; empty = none
+  double fps = 30.0;              ///< frames per second of recordings
+};
+int run_simulate(const SimulateOptions& options, std::ostream& out, std::ostream& err);
 
 /// Parses argv and runs the chosen command.
 int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& err);

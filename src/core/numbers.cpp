@@ -8,7 +8,8 @@ namespace adam::core {
 
 std::string format_double(double value) {
   char buf[64];
-  const auto res = std::to_chars(buf, buf + sizeof buf, value);
+  // general: plain decimals unless the exponent is large, like %g, yet exact
+  const auto res = std::to_chars(buf, buf + sizeof buf, value, std::chars_format::general);
   return std::string(buf, res.ptr);
 }
 

@@ -16,6 +16,9 @@ TEST(Numbers, ShortestForms) {
   EXPECT_EQ(format_double(0.1), "0.1");
   EXPECT_EQ(format_double(-0.0), "-0");
   EXPECT_EQ(format_double(35.5), "35.5");
+  EXPECT_EQ(format_double(0.0005), "0.0005");
+  EXPECT_EQ(format_double(1e-7), "1e-07");
+  EXPECT_EQ(format_double(1e300), "1e+300");
 }
 
 TEST(Numbers, RandomDoublesRoundTripBitForBit) {

@@ -1,0 +1,85 @@
+#include <nlohmann/json.hpp>
+#include <ostream>
+
+#include "app/commands.h"
+#include "app/config.h"
+#include "app/files.h"
+#include "app/trajectory_csv.h"
+#include "core/numbers.h"
+#include "script/script.h"
+#include "sim/episode.h"
+
+namespace adam::app {
+
+namespace {
+
+nlohmann::json vec(const core::Vec3& v) { return {v.x(), v.y(), v.z()}; }
+
+nlohmann::json to_json(const std::string& name, const sim::EpisodeResult& r, const sim::Settings& s) {
+  return {{"robot", name},
+          {"distance", r.distance},
+          {"fitness", r.fitness},
+          {"seconds", r.seconds},
+          {"settle", s.settle},
+          {"start_com", vec(r.start_com)},
+          {"final_com", vec(r.final_com)},
+          {"path_length", r.path_length},
+          {"mean_speed", r.mean_speed},
+          {"max_height", r.max_height},
+          {"steps", r.steps},
+          {"stop", sim::stop_name(r.stop)},
+          {"stopped_reason", r.stop == sim::Stop::completed ? "completed" : r.reason},
+          {"engine_messages", r.engine_messages}};
+}
+
+void print_summary(const std::string& name, const sim::EpisodeResult& r, std::ostream& out) {
+  const auto f = [](double v, int d = 3) { return core::format_fixed(v, d); };
+  out << name << ": " << f(r.distance) << " m in " << f(r.seconds, 1) << " s (" << f(r.mean_speed) << " m/s)";
+  out << (r.stop == sim::Stop::completed ? ", completed\n" : ", stopped: " + r.reason + "\n");
+  out << "  centre of mass (" << f(r.start_com.x()) << ", " << f(r.start_com.y()) << ") -> (" << f(r.final_com.x())
+      << ", " << f(r.final_com.y()) << ") m, path " << f(r.path_length) << " m, highest " << f(r.max_height)
+      << " m\n";
+  if (r.engine_messages > 0) out << "  the physics engine warned " << r.engine_messages << " times\n";
+}
+
+}  // namespace
+
+int run_simulate(const SimulateOptions& options, std::ostream& out, std::ostream& err) {
+  auto config = load_config(options.config);
+  if (!config) {
+    err << core::format_all(config.diagnostics());
+    return kExitInvalid;
+  }
+  sim::Settings settings = config->simulation;
+  if (options.seconds) settings.seconds = *options.seconds;
+  if (const auto problems = sim::validate(settings); !problems.empty()) {
+    err << core::format_all(problems);
+    return kExitInvalid;
+  }
+  const auto text = read_text_file(options.robot);
+  if (!text) {
+    err << core::format_all(text.diagnostics());
+    return kExitInvalid;
+  }
+  const auto loaded = script::load(*text, options.robot, {settings.cube_size, settings.cube_mass});
+  if (!loaded) {
+    err << core::format_all(loaded.diagnostics());
+    return kExitInvalid;
+  }
+  const sim::Recording recording{options.fps};
+  sim::Trajectory trajectory;
+  const bool record = !options.trajectory.empty();
+  const auto result = sim::simulate(loaded->robot, settings, record ? &recording : nullptr, &trajectory);
+  if (record) {
+    const auto written = write_text_file(options.trajectory, trajectory_csv(trajectory));
+    if (!written) {
+      err << core::format_all(written.diagnostics());
+      return kExitInvalid;
+    }
+  }
+  if (options.json) out << to_json(loaded->robot.name, result, settings).dump(2) << "\n";
+  else print_summary(loaded->robot.name, result, out);
+  return kExitOk;
+}
+
+}  // namespace adam::app

@@ -1,0 +1,79 @@
+#pragma once
+// An ODE world built from an assembled robot: one body per group of rigidly joined cubes
+// (box geoms at their cube offsets), a hinge joint with stops at +-90 degrees for every
+// powered and elastic module, an infinite ground plane with Coulomb friction, and
+// contacts between any two bodies that are not the same body nor the two sides of one
+// hinge. The World owns its ODE world, space and contact group.
+//
+// NOTE: determinism. dWorldQuickStep reorders constraints with ODE's process-global
+// random seed; the episode calls dRandSetSeed before building a World, and no two
+// Worlds may step concurrently in one process.
+
+#include <ode/ode.h>
+
+#include <vector>
+
+#include "core/math.h"
+#include "robot/assemble.h"
+#include "robot/robot.h"
+#include "sim/controller.h"
+#include "sim/detail/body_plan.h"
+#include "sim/settings.h"
+
+namespace adam::sim::detail {
+
+struct Hinge {
+  int module = 0;
+  dJointID joint = nullptr;
+  HingeControl control;
+};
+
+class World {
+ public:
+  /// Bodies at the poses of `assembly` (usually robot::assemble(robot, ...)), at rest.
+  World(const robot::Robot& robot, const robot::Assembly& assembly, const Settings& settings);
+  ~World();
+  World(const World&) = delete;
+  World& operator=(const World&) = delete;
+
+  /// Applies the hinge controllers for time `t` (s since the episode start), then one step.
+  void step_controlled(double t);
+  /// Collision, one QuickStep of dt, contacts cleared; no control.
+  void step();
+
+  int nbody() const { return static_cast<int>(m_bodies.size()); }
+  dBodyID body(int i) const { return m_bodies[static_cast<std::size_t>(i)]; }
+  dWorldID world() const { return m_world; }
+  const std::vector<Hinge>& hinges() const { return m_hinges; }
+  double hinge_angle(int j) const;  ///< rad, theta of the module (0 = straight)
+  double hinge_rate(int j) const;   ///< rad/s
+
+  core::Vec3 com() const;  ///< mass-weighted centre of the bodies
+  /// Pose of every cube, A of module i at 2i, B at 2i+1.
+  std::vector<core::Pose> cube_poses() const;
+  /// Lowest z of any cube corner.
+  double lowest_point() const;
+  int contact_count() const { return m_contacts; }
+
+ private:
+  static void near_callback(void* data, dGeomID a, dGeomID b);
+  void collide(dGeomID a, dGeomID b);
+
+  Settings m_settings;
+  dWorldID m_world = nullptr;
+  dSpaceID m_space = nullptr;
+  dJointGroupID m_contact_group = nullptr;
+  dGeomID m_ground = nullptr;
+  std::vector<dBodyID> m_bodies;               ///< (nbody)
+  std::vector<double> m_body_mass;             ///< (nbody) kg
+  std::vector<int> m_cube_body;                ///< (ncube)
+  std::vector<core::Pose> m_cube_offset;       ///< (ncube) cube pose in its body's frame
+  std::vector<dGeomID> m_geoms;                ///< (ncube)
+  std::vector<Hinge> m_hinges;                 ///< (nhinge)
+  double m_total_mass = 0.0;
+  int m_contacts = 0;                          ///< contact joints made in the last step
+};
+
+core::Pose pose_of(dBodyID body);
+
+}  // namespace adam::sim::detail

@@ -1,0 +1,49 @@
+#pragma once
+// One episode: a settling phase (motors hold the initial angles), then the timed phase.
+// Fitness is the horizontal distance the centre of mass covers in the timed phase. A run
+// that blows up (NaN, a body faster than 50 m/s or out of a 1 km box, a hinge far past
+// its stops) stops with fitness 0 and the reason; it never crashes the process.
+
+#include <string>
+#include <vector>
+
+#include "core/math.h"
+#include "robot/robot.h"
+#include "sim/settings.h"
+#include "sim/trajectory.h"
+
+namespace adam::sim {
+
+enum class Stop { completed, not_finite, too_fast, escaped, past_stops };
+
+struct EpisodeResult {
+  double fitness = 0.0;      ///< m: distance when completed, else 0
+  double distance = 0.0;     ///< m, horizontal COM displacement over the timed phase
+  double seconds = 0.0;      ///< s of the timed phase simulated
+  core::Vec3 start_com = core::Vec3::Zero();  ///< m, at the end of settling
+  core::Vec3 final_com = core::Vec3::Zero();  ///< m, at the end (or where it stopped)
+  double path_length = 0.0;  ///< m, horizontal length of the COM's path in the timed phase
+  double mean_speed = 0.0;   ///< m/s, distance / seconds
+  double max_height = 0.0;   ///< m, highest COM over the whole episode
+  long steps = 0;            ///< physics steps taken
+  Stop stop = Stop::completed;
+  std::string reason;        ///< why it stopped early; empty when completed
+  int engine_messages = 0;   ///< warnings from ODE during the episode
+  std::vector<std::string> engine_message_samples;  ///< the first few, verbatim
+};
+
+/// "completed", "not_finite", ... (stable names for logs and JSON).
+const char* stop_name(Stop stop);
+
+/// Frames to record, if any.
+struct Recording {
+  double fps = 30.0;  ///< frames per second of simulated time, in (0, 1000]
+};
+
+/// Simulates `robot` (which must be valid) resting on the ground. When `record` is
+/// given, `trajectory` receives every cube's pose and the COM at `record->fps` over the
+/// whole episode, settling included.
+EpisodeResult simulate(const robot::Robot& robot, const Settings& settings, const Recording* record = nullptr,
+                       Trajectory* trajectory = nullptr);
+
+}  // namespace adam::sim

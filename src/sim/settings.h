@@ -1,0 +1,49 @@
+#pragma once
+// Physics settings of an episode: the [simulation] section of a run's config. The field
+// table below is the single place that knows each setting's key, unit, range and
+// meaning; the config reader, the config writer and validate() all use it.
+
+#include <string>
+#include <vector>
+
+#include "core/diagnostic.h"
+
+namespace adam::sim {
+
+struct Settings {
+  double seconds = 10.0;          ///< s, timed phase, in [0.1, 3600]
+  double settle = 1.0;            ///< s, settling phase before it (motors hold the initial angle), in [0, 60]
+  double dt = 0.01;               ///< s, fixed step, in [0.0005, 0.02]
+  double gravity = 9.81;          ///< m/s^2, in [0, 100]
+  double friction = 1.0;          ///< Coulomb coefficient with the ground, in [0, 10]
+  double motor_stiffness = 5.0;   ///< alpha, N·m/rad, powered hinges, in [0, 100]
+  double motor_damping = 0.05;    ///< beta, N·m·s/rad, powered hinges, in [0.001, 10]
+  double torque_limit = 1.5;      ///< N·m, powered hinges, in [0, 100]
+  double elastic_stiffness = 0.5; ///< k, N·m/rad, elastic hinges, in [0, 100]
+  double elastic_damping = 0.005; ///< c, N·m·s/rad, elastic hinges, in [0, 10]
+  double cube_size = 0.06;        ///< m, cube edge L, in [0.01, 1]
+  double cube_mass = 0.15;        ///< kg per cube, in [0.01, 100]
+  int solver_iterations = 20;     ///< QuickStep iterations, in [1, 1000]
+};
+
+/// One setting as the config file knows it.
+struct SettingField {
+  const char* key;
+  const char* unit;
+  const char* doc;
+  double min;
+  double max;
+  bool integer;
+  double Settings::*number;  ///< null for the integer field
+  int Settings::*whole;      ///< null for the real fields
+};
+
+const std::vector<SettingField>& setting_fields();
+
+double get(const Settings& s, const SettingField& f);
+void set(Settings& s, const SettingField& f, double value);
+
+/// Every setting outside its range, as "key: value V outside [min, max]".
+core::Diagnostics validate(const Settings& settings, const std::string& file = "");
+
+}  // namespace adam::sim

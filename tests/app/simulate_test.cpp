@@ -1,0 +1,143 @@
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <sys/wait.h>
+
+#include "app/commands.h"
+
+namespace adam::app {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string example(const std::string& name) { return std::string(ADAM_SOURCE_DIR) + "/examples/" + name + ".adam"; }
+
+struct Ran {
+  int code;
+  std::string out;
+  std::string err;
+};
+
+Ran simulate(SimulateOptions o) {
+  std::ostringstream out, err;
+  const int code = run_simulate(o, out, err);
+  return {code, out.str(), err.str()};
+}
+
+std::string read(const std::string& path) {
+  std::ifstream in(path);
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+class Simulate : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    char tmpl[] = "/tmp/adam_sim_XXXXXX";
+    dir = mkdtemp(tmpl);
+  }
+  void TearDown() override { fs::remove_all(dir); }
+  std::string dir;
+};
+
+TEST_F(Simulate, JsonHasTheResult) {
+  SimulateOptions o;
+  o.robot = example("quadruped");
+  o.json = true;
+  const Ran r = simulate(o);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_GE(j["distance"].get<double>(), 0.2);
+  EXPECT_EQ(j["seconds"].get<double>(), 10.0);
+  EXPECT_EQ(j["final_com"].size(), 3u);
+  EXPECT_EQ(j["stopped_reason"], "completed");
+  EXPECT_EQ(j["robot"], "quadruped");
+}
+
+TEST_F(Simulate, PlainSummaryAndSecondsOverride) {
+  SimulateOptions o;
+  o.robot = example("caterpillar");
+  o.seconds = 2.0;
+  const Ran r = simulate(o);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("caterpillar: "), std::string::npos);
+  EXPECT_NE(r.out.find(" m in 2.0 s"), std::string::npos) << r.out;
+}
+
+TEST_F(Simulate, ConfigSetsThePhysics) {
+  std::ofstream(dir + "/c.toml") << "[simulation]\nseconds = 1.5\nsettle = 0.5\n";
+  SimulateOptions o;
+  o.robot = example("caterpillar");
+  o.config = dir + "/c.toml";
+  o.json = true;
+  const Ran r = simulate(o);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["seconds"].get<double>(), 1.5);
+  EXPECT_EQ(j["settle"].get<double>(), 0.5);
+}
+
+TEST_F(Simulate, BadInputExitsOneWithAClearMessage) {
+  std::ofstream(dir + "/bad.toml") << "[simulation]\ndt = 1\n";
+  std::ofstream(dir + "/bad.adam") << "robot r body { module a rigid angle 95 }";
+  SimulateOptions o;
+  o.robot = example("caterpillar");
+  o.config = dir + "/bad.toml";
+  Ran r = simulate(o);
+  EXPECT_EQ(r.code, 1);
+  EXPECT_EQ(r.err, dir + "/bad.toml:2:6: error: simulation.dt: value 1 outside [0.0005, 0.02]\n");
+  o.config = dir + "/missing.toml";
+  r = simulate(o);
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.err.find("missing.toml: error: cannot read file"), std::string::npos);
+  o.config = "";
+  o.robot = dir + "/bad.adam";
+  r = simulate(o);
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.err.find("bad.adam:1:37: error: angle 95 outside [-90, 90]"), std::string::npos) << r.err;
+  o.robot = example("caterpillar");
+  o.seconds = -1.0;
+  r = simulate(o);
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.err.find("simulation.seconds: value -1 outside"), std::string::npos) << r.err;
+}
+
+TEST_F(Simulate, TwoProcessesGiveByteIdenticalTrajectories) {
+  const auto run = [&](const std::string& out) {
+    const std::string cmd = std::string(ADAM_BINARY) + " simulate " + example("quadruped") + " --seconds 3 --trajectory " +
+                            out + " >/dev/null";
+    return std::system(cmd.c_str());
+  };
+  ASSERT_EQ(run(dir + "/a.csv"), 0);
+  ASSERT_EQ(run(dir + "/b.csv"), 0);
+  const std::string a = read(dir + "/a.csv");
+  EXPECT_GT(a.size(), 10000u);
+  EXPECT_EQ(a, read(dir + "/b.csv"));
+  // and the same as in this process
+  SimulateOptions o;
+  o.robot = example("quadruped");
+  o.seconds = 3.0;
+  o.trajectory = dir + "/c.csv";
+  ASSERT_EQ(simulate(o).code, 0);
+  EXPECT_EQ(a, read(dir + "/c.csv"));
+  // 4 s at 30 fps plus the first frame, and a header
+  EXPECT_EQ(std::count(a.begin(), a.end(), '\n'), 122);
+}
+
+TEST_F(Simulate, UnwritableTrajectoryIsAnError) {
+  SimulateOptions o;
+  o.robot = example("caterpillar");
+  o.seconds = 1.0;
+  o.trajectory = dir + "/no/such/dir/t.csv";
+  const Ran r = simulate(o);
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.err.find("no/such/dir"), std::string::npos) << r.err;
+}
+
+}  // namespace
+}  // namespace adam::app

@@ -1,0 +1,138 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "script/script.h"
+#include "sim/episode.h"
+
+namespace adam::sim {
+namespace {
+
+namespace fs = std::filesystem;
+
+robot::Robot load_robot(const std::string& text) {
+  auto r = script::load(text, "test.adam");
+  EXPECT_TRUE(r.ok()) << core::format_all(r.diagnostics());
+  return r.ok() ? r->robot : robot::Robot{};
+}
+
+robot::Robot example(const std::string& name) {
+  std::ifstream in(fs::path(ADAM_SOURCE_DIR) / "examples" / (name + ".adam"));
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return load_robot(ss.str());
+}
+
+bool same_bits(const Trajectory& a, const Trajectory& b) {
+  if (a.frames.size() != b.frames.size()) return false;
+  for (std::size_t f = 0; f < a.frames.size(); ++f) {
+    const auto& x = a.frames[f];
+    const auto& y = b.frames[f];
+    if (x.time != y.time || x.cubes.size() != y.cubes.size()) return false;
+    if (std::memcmp(x.com.data(), y.com.data(), sizeof(double) * 3) != 0) return false;
+    for (std::size_t c = 0; c < x.cubes.size(); ++c) {
+      if (std::memcmp(x.cubes[c].position.data(), y.cubes[c].position.data(), sizeof(double) * 3) != 0) return false;
+      if (std::memcmp(x.cubes[c].rotation.data(), y.cubes[c].rotation.data(), sizeof(double) * 9) != 0) return false;
+    }
+  }
+  return true;
+}
+
+TEST(Episode, RigidRobotAtRestStaysPut) {
+  // an L-shaped rigid robot lying on the ground
+  const auto robot = load_robot(R"(robot brick
+body { module a rigid { P5 -> P0 : module b rigid { P6 -> P2 : module c rigid } } })");
+  Trajectory t;
+  const Recording rec{10};
+  const auto r = simulate(robot, Settings{}, &rec, &t);
+  EXPECT_EQ(r.stop, Stop::completed);
+  const auto& first = t.frames.front().com;
+  const auto& last = t.frames.back().com;
+  EXPECT_LT((last - first).norm(), 1e-3) << (last - first).transpose();
+  EXPECT_LT(r.distance, 1e-3);
+}
+
+TEST(Episode, SameRobotTwiceIsBitIdentical) {
+  const auto robot = example("quadruped");
+  const Recording rec{30};
+  Trajectory a, b;
+  const auto ra = simulate(robot, Settings{}, &rec, &a);
+  // another robot in between must not leave state behind
+  simulate(example("snake"), Settings{});
+  const auto rb = simulate(robot, Settings{}, &rec, &b);
+  EXPECT_TRUE(same_bits(a, b));
+  EXPECT_EQ(std::memcmp(&ra.fitness, &rb.fitness, sizeof(double)), 0);
+  EXPECT_GT(a.frames.size(), 300u);
+}
+
+TEST(Episode, RecordingCoversTheWholeEpisode) {
+  Settings s;
+  s.settle = 1;
+  s.seconds = 2;
+  const Recording rec{30};
+  Trajectory t;
+  simulate(example("caterpillar"), s, &rec, &t);
+  EXPECT_EQ(t.frames.size(), 91u);  // 3 s at 30 fps, plus the first frame
+  EXPECT_EQ(t.frames.front().time, 0.0);
+  EXPECT_NEAR(t.frames.back().time, 3.0, 1e-9);
+  EXPECT_EQ(t.frames.front().cubes.size(), 10u);
+  EXPECT_EQ(t.settle, 1.0);
+}
+
+TEST(Episode, DistanceIsMeasuredFromTheEndOfSettling) {
+  Settings s;
+  s.seconds = 4;
+  const auto r = simulate(example("caterpillar"), s);
+  EXPECT_EQ(r.stop, Stop::completed);
+  EXPECT_NEAR(r.distance, std::hypot(r.final_com.x() - r.start_com.x(), r.final_com.y() - r.start_com.y()), 1e-12);
+  EXPECT_EQ(r.fitness, r.distance);
+  EXPECT_DOUBLE_EQ(r.seconds, 4.0);
+  EXPECT_GE(r.path_length, r.distance);
+  EXPECT_NEAR(r.mean_speed, r.distance / 4, 1e-12);
+  EXPECT_EQ(r.steps, 500);
+}
+
+// every hand-made example locomotes: 0.2 m or more in 10 s, in a steady direction
+TEST(Episode, EveryExampleWalks) {
+  for (const char* name : {"caterpillar", "quadruped", "snake", "star", "biped"}) {
+    SCOPED_TRACE(name);
+    Trajectory t;
+    const Recording rec{10};
+    const auto r = simulate(example(name), Settings{}, &rec, &t);
+    EXPECT_EQ(r.stop, Stop::completed) << r.reason;
+    EXPECT_GE(r.distance, 0.2);
+    // both halves of the timed phase go forward, in about the same direction
+    const auto& start = r.start_com;
+    const auto& mid = t.frames[t.frames.size() / 2 + 5].com;  // 1 s settle + 5 s
+    const core::Vec3 a = (mid - start).cwiseProduct(core::Vec3(1, 1, 0));
+    const core::Vec3 b = (r.final_com - mid).cwiseProduct(core::Vec3(1, 1, 0));
+    EXPECT_GE(a.norm(), 0.08);
+    EXPECT_GE(b.norm(), 0.08);
+    EXPECT_GT(a.normalized().dot(b.normalized()), std::cos(core::deg_to_rad(45)));
+    RecordProperty(name, std::to_string(r.distance));
+  }
+}
+
+TEST(Episode, HugeGainsStopWithAReasonNotACrash) {
+  Settings s;
+  s.motor_stiffness = 100;
+  s.motor_damping = 0.001;
+  s.torque_limit = 100;
+  s.dt = 0.02;
+  const auto r = simulate(example("snake"), s);
+  EXPECT_NE(r.stop, Stop::completed);
+  EXPECT_FALSE(r.reason.empty());
+  EXPECT_EQ(r.fitness, 0.0);
+}
+
+TEST(Episode, StopNames) {
+  EXPECT_STREQ(stop_name(Stop::completed), "completed");
+  EXPECT_STREQ(stop_name(Stop::too_fast), "too_fast");
+}
+
+}  // namespace
+}  // namespace adam::sim
