@@ -23,7 +23,7 @@ define install_missing
 	fi
 endef
 
-.PHONY: all deps test-deps build demo test clean
+.PHONY: all deps test-deps build demo test bench clean
 
 all: build
 
@@ -43,6 +43,9 @@ demo: build
 
 test: test-deps build
 	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS)
+
+bench: build
+	$(BUILD)/tests/bench_sim
 
 clean:
 	rm -rf $(BUILD)

@@ -29,3 +29,9 @@ add_dependencies(app_tests adam)
 set(ADAM_TEST_LIBS adam_sim adam_script)
 adam_test(sim_tests sim/physics_test.cpp sim/episode_test.cpp sim/controller_test.cpp sim/settings_test.cpp)
 target_link_libraries(sim_tests PRIVATE PkgConfig::ODE)
+
+# benchmarks: built with the tests, run by `make bench`, never by ctest
+find_package(benchmark REQUIRED)
+add_executable(bench_sim bench/sim_bench.cpp)
+target_link_libraries(bench_sim PRIVATE adam_flags adam_sim adam_script PkgConfig::ODE benchmark::benchmark)
+target_compile_definitions(bench_sim PRIVATE ADAM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

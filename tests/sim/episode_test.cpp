@@ -6,6 +6,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "robot/assemble.h"
 #include "script/script.h"
 #include "sim/episode.h"
 
@@ -54,6 +55,15 @@ body { module a rigid { P5 -> P0 : module b rigid { P6 -> P2 : module c rigid } 
   const auto& last = t.frames.back().com;
   EXPECT_LT((last - first).norm(), 1e-3) << (last - first).transpose();
   EXPECT_LT(r.distance, 1e-3);
+  // neither sinks into the ground nor jitters on it
+  double lowest = 1, highest_com = 0;
+  for (const auto& f : t.frames) {
+    for (const auto& c : f.cubes)
+      for (const auto& p : robot::cube_corners(c, t.edge)) lowest = std::min(lowest, p.z());
+    highest_com = std::max(highest_com, f.com.z());
+  }
+  EXPECT_GT(lowest, -1e-3);
+  EXPECT_LT(highest_com - first.z(), 1e-4);
 }
 
 TEST(Episode, SameRobotTwiceIsBitIdentical) {

@@ -44,6 +44,8 @@ class World {
   int nbody() const { return static_cast<int>(m_bodies.size()); }
   dBodyID body(int i) const { return m_bodies[static_cast<std::size_t>(i)]; }
   dWorldID world() const { return m_world; }
+  dSpaceID space() const { return m_space; }
+  dJointGroupID contact_group() const { return m_contact_group; }
   const std::vector<Hinge>& hinges() const { return m_hinges; }
   double hinge_angle(int j) const;  ///< rad, theta of the module (0 = straight)
   double hinge_rate(int j) const;   ///< rad/s
