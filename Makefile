@@ -2,6 +2,10 @@
 # packages that are missing, configure CMake (Release, in build/) and build first.
 
 BUILD   ?= build
+SANITIZE_BUILD ?= build-sanitize
+FUZZ_BUILD   ?= build-fuzz
+FUZZ_SECONDS ?= 300
+FUZZ_TARGETS := script config
 JOBS    ?= $(shell nproc)
 ADAM    := $(BUILD)/adam
 
@@ -9,7 +13,7 @@ ADAM    := $(BUILD)/adam
 PACKAGES      := cmake make g++ pkg-config libeigen3-dev libcli11-dev libtomlplusplus-dev \
                  nlohmann-json3-dev libode-dev libosmesa6-dev libopencv-dev libpng-dev ffmpeg \
                  libkainjow-mustache-dev libgtest-dev libbenchmark-dev
-TEST_PACKAGES := $(PACKAGES) chromium
+TEST_PACKAGES := $(PACKAGES) chromium clang-14 libclang-rt-14-dev
 
 # installs what `dpkg -s` does not know, in one apt-get call (sudo when not root)
 define install_missing
@@ -23,7 +27,7 @@ define install_missing
 	fi
 endef
 
-.PHONY: all deps test-deps build demo test bench clean
+.PHONY: all deps test-deps build demo test test-sanitize bench fuzz fuzz-build clean
 
 all: build
 
@@ -41,11 +45,27 @@ demo: build
 	@for f in examples/*.adam; do $(ADAM) check $$f || exit 1; done
 	@for f in examples/*.adam; do echo "== adam fmt $$f"; $(ADAM) fmt $$f || exit 1; done
 
-test: test-deps build
+test: test-deps build fuzz-build
 	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS)
+	$(MAKE) --no-print-directory fuzz FUZZ_SECONDS=30
+
+# the whole suite under AddressSanitizer + UndefinedBehaviorSanitizer (leaks reported too)
+test-sanitize: test-deps
+	cmake -S . -B $(SANITIZE_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DADAM_SANITIZE=ON -DADAM_WARNINGS_AS_ERRORS=ON
+	cmake --build $(SANITIZE_BUILD) -j $(JOBS)
+	ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
+	  ctest --test-dir $(SANITIZE_BUILD) --output-on-failure -j $(JOBS)
+
+# the libFuzzer targets, built with clang and sanitizers in their own build folder
+fuzz-build: test-deps
+	CC=clang-14 CXX=clang++-14 cmake -S . -B $(FUZZ_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DADAM_FUZZ=ON
+	cmake --build $(FUZZ_BUILD) -j $(JOBS) --target fuzz_targets
+
+fuzz: fuzz-build
+	@printf '%s\n' $(FUZZ_TARGETS) | xargs -P $(JOBS) -I{} tests/fuzz/run.sh $(FUZZ_BUILD) {} $(FUZZ_SECONDS)
 
 bench: build
 	$(BUILD)/tests/bench_sim
 
 clean:
-	rm -rf $(BUILD)
+	rm -rf $(BUILD) $(FUZZ_BUILD) $(SANITIZE_BUILD)

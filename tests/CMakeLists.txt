@@ -23,7 +23,8 @@ adam_test(script_tests script/parse_test.cpp script/print_test.cpp script/malfor
   script/roundtrip_test.cpp)
 
 set(ADAM_TEST_LIBS adam_app)
-adam_test(app_tests app/cli_test.cpp app/examples_test.cpp app/config_test.cpp app/simulate_test.cpp layering_test.cpp)
+adam_test(app_tests app/cli_test.cpp app/examples_test.cpp app/config_test.cpp app/simulate_test.cpp
+  app/fuzz_replay_test.cpp fuzz/checks.cpp layering_test.cpp)
 add_dependencies(app_tests adam)
 
 set(ADAM_TEST_LIBS adam_sim adam_script)

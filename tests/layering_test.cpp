@@ -6,7 +6,6 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
-#include <regex>
 #include <set>
 
 namespace {
@@ -26,9 +25,20 @@ const std::map<std::string, std::set<std::string>> kAllowed = {
     {"app", {"core", "robot", "script", "sim", "evo", "render", "video", "report"}},
 };
 
+// "sim" for a line `#include "sim/episode.h"`, else empty
+std::string included_subsystem(const std::string& line) {
+  const auto hash = line.find_first_not_of(" \t");
+  if (hash == std::string::npos || line.compare(hash, 8, "#include") != 0) return {};
+  const auto open = line.find('"', hash);
+  if (open == std::string::npos) return {};
+  const auto slash = line.find('/', open);
+  const auto close = line.find('"', open + 1);
+  if (slash == std::string::npos || slash > close) return {};
+  return line.substr(open + 1, slash - open - 1);
+}
+
 TEST(Layering, IncludesFollowTheDependencyDirection) {
   const fs::path src = fs::path(ADAM_SOURCE_DIR) / "src";
-  const std::regex include_re(R"re(^\s*#\s*include\s*"([a-z_]+)/)re");
   int checked = 0;
   for (const auto& e : fs::recursive_directory_iterator(src)) {
     if (!e.is_regular_file()) continue;
@@ -42,9 +52,8 @@ TEST(Layering, IncludesFollowTheDependencyDirection) {
     int lineno = 0;
     while (std::getline(in, line)) {
       ++lineno;
-      std::smatch m;
-      if (!std::regex_search(line, m, include_re)) continue;
-      const std::string target = m[1];
+      const std::string target = included_subsystem(line);
+      if (target.empty()) continue;
       ++checked;
       if (target == sub) continue;
       EXPECT_TRUE(allowed->second.count(target))

@@ -1,0 +1,43 @@
+#include "checks.h"
+
+#include <string_view>
+
+#include "app/config.h"
+#include "script/script.h"
+
+namespace adam::fuzz {
+
+std::string check_script(const std::uint8_t* data, std::size_t size) {
+  const std::string_view text(reinterpret_cast<const char*>(data), size);
+  const auto loaded = script::load(text, "fuzz.adam");
+  if (!loaded) {
+    for (const auto& d : loaded.diagnostics())
+      if (d.line <= 0 || d.column <= 0) return "a diagnostic without a position: " + d.format();
+    return {};
+  }
+  const std::string canonical = script::print(loaded->document);
+  const auto again = script::load(canonical, "canonical.adam");
+  if (!again) return "the canonical form does not load:\n" + core::format_all(again.diagnostics()) + canonical;
+  if (!robot::identical(again->robot, loaded->robot)) return "the canonical form is another robot:\n" + canonical;
+  if (script::print(again->document) != canonical) return "the canonical form is not a fixed point:\n" + canonical;
+  const std::string plain = script::print_robot(loaded->robot);
+  const auto flat = script::load(plain, "flat.adam");
+  if (!flat || !robot::identical(flat->robot, loaded->robot)) return "the part-free form is another robot:\n" + plain;
+  return {};
+}
+
+std::string check_config(const std::uint8_t* data, std::size_t size) {
+  const std::string_view text(reinterpret_cast<const char*>(data), size);
+  const auto config = app::parse_config(text, "fuzz.toml");
+  if (!config) {
+    if (config.diagnostics().empty()) return "an error without a message";
+    return {};
+  }
+  const std::string written = app::write_config(*config);
+  const auto back = app::parse_config(written, "written.toml");
+  if (!back) return "the written config does not read:\n" + core::format_all(back.diagnostics()) + written;
+  if (app::write_config(*back) != written) return "the written config reads as another config:\n" + written;
+  return {};
+}
+
+}  // namespace adam::fuzz

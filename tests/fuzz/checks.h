@@ -1,0 +1,20 @@
+#pragma once
+// The properties the fuzzers check, as plain functions so that the regular test suite
+// can replay every saved input (tests/data/fuzz/<target>/) without a fuzzing build.
+// Each returns an empty string when the input passes, else what went wrong.
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+
+namespace adam::fuzz {
+
+/// Any text: parsing never crashes; a script that loads prints to a canonical text that
+/// loads to the identical robot and prints back unchanged.
+std::string check_script(const std::uint8_t* data, std::size_t size);
+
+/// Any text: reading a config never crashes; a config that reads writes back to a text
+/// that reads to the same config.
+std::string check_config(const std::uint8_t* data, std::size_t size);
+
+}  // namespace adam::fuzz

@@ -1,0 +1,27 @@
+#!/usr/bin/env bash
+# Runs one fuzz target for a bounded time on a copy of its seed corpus.
+#   run.sh FUZZ_BUILD_DIR TARGET SECONDS
+# Seeds: examples/ and tests/data/ (the robots or configs there, and every input saved in
+# tests/data/fuzz/TARGET/). A crash leaves its input in FUZZ_BUILD_DIR/crashes/ and exits 1.
+set -euo pipefail
+build=$1 target=$2 seconds=$3
+top=$(cd "$(dirname "$0")/../.." && pwd)
+corpus=$build/corpus/$target
+mkdir -p "$corpus" "$build/crashes"
+case $target in
+  script) seeds=("$top"/examples/*.adam "$top"/tests/data/*.adam) ;;
+  config) seeds=("$top"/examples/*.toml) ;;
+  *) echo "unknown fuzz target $target" >&2; exit 2 ;;
+esac
+for f in "${seeds[@]}" "$top"/tests/data/fuzz/"$target"/*; do
+  [ -f "$f" ] && cp "$f" "$corpus/"
+done
+log=$build/fuzz_$target.log
+if ! "$build/tests/fuzz/fuzz_$target" "$corpus" -max_total_time="$seconds" -max_len=4096 \
+      -artifact_prefix="$build/crashes/$target-" -print_final_stats=1 >"$log" 2>&1; then
+  tail -40 "$log" >&2
+  echo "fuzz_$target found a failing input: see $build/crashes/ (add it to tests/data/fuzz/$target/)" >&2
+  exit 1
+fi
+runs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' || echo '?')
+echo "fuzz_$target: $runs inputs in ${seconds} s, no failure"
