@@ -1,17 +1,14 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
-#include <filesystem>
-#include <fstream>
 #include <sstream>
 #include <sys/wait.h>
 
 #include "app/commands.h"
+#include "test_support.h"
 
 namespace adam::app {
 namespace {
-
-namespace fs = std::filesystem;
 
 struct CliRun {
   int code;
@@ -36,23 +33,14 @@ int shell(const std::string& args) {
 
 class Cli : public ::testing::Test {
  protected:
-  void SetUp() override {
-    char tmpl[] = "/tmp/adam_cli_XXXXXX";
-    dir = mkdtemp(tmpl);
-  }
-  void TearDown() override { fs::remove_all(dir); }
   std::string write(const std::string& name, const std::string& text) {
-    const std::string path = dir + "/" + name;
-    std::ofstream(path) << text;
+    const std::string path = tmp / name;
+    adam::testing::write_file(path, text);
     return path;
   }
-  std::string read(const std::string& path) {
-    std::ifstream in(path);
-    std::ostringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
-  }
-  std::string dir;
+  static std::string read(const std::string& path) { return adam::testing::read_file(path); }
+  adam::testing::TempDir tmp;
+  const std::string& dir = tmp.path();
 };
 
 TEST_F(Cli, CheckPrintsASummary) {

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "script/script.h"
+#include "test_support.h"
 
 namespace adam {
 namespace {
@@ -21,13 +22,6 @@ std::vector<fs::path> example_robots() {
   return files;
 }
 
-std::string read(const fs::path& p) {
-  std::ifstream in(p);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
 TEST(Examples, TheRequiredOnesExist) {
   for (const char* name : {"caterpillar", "quadruped", "snake", "star", "biped"})
     EXPECT_TRUE(fs::exists(fs::path(ADAM_SOURCE_DIR) / "examples" / (std::string(name) + ".adam"))) << name;
@@ -37,7 +31,7 @@ TEST(Examples, TheRequiredOnesExist) {
 TEST(Examples, EachIsValidCanonicalAndCommented) {
   for (const auto& path : example_robots()) {
     SCOPED_TRACE(path.filename().string());
-    const std::string text = read(path);
+    const std::string text = testing::read_file(path);
     EXPECT_EQ(text.rfind("# ", 0), 0u) << "starts with a comment that says what it is";
     const auto formatted = script::format(text, path.string());
     ASSERT_TRUE(formatted.ok()) << core::format_all(formatted.diagnostics());

@@ -8,25 +8,19 @@
 #include <sstream>
 
 #include "fuzz/checks.h"
+#include "test_support.h"
 
 namespace adam::fuzz {
 namespace {
 
 namespace fs = std::filesystem;
 
-std::string read(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
 void replay(const fs::path& dir, const std::string& ext, std::string (*check)(const std::uint8_t*, std::size_t),
             int& count) {
   if (!fs::exists(dir)) return;
   for (const auto& e : fs::directory_iterator(dir)) {
     if (!e.is_regular_file() || (!ext.empty() && e.path().extension() != ext)) continue;
-    const std::string data = read(e.path());
+    const std::string data = testing::read_file(e.path());
     EXPECT_EQ(check(reinterpret_cast<const std::uint8_t*>(data.data()), data.size()), "") << e.path();
     ++count;
   }

@@ -8,13 +8,12 @@
 #include <sys/wait.h>
 
 #include "app/commands.h"
+#include "test_support.h"
 
 namespace adam::app {
 namespace {
 
-namespace fs = std::filesystem;
-
-std::string example(const std::string& name) { return std::string(ADAM_SOURCE_DIR) + "/examples/" + name + ".adam"; }
+std::string example(const std::string& name) { return adam::testing::source_path("examples/" + name + ".adam"); }
 
 struct Ran {
   int code;
@@ -28,21 +27,12 @@ Ran simulate(SimulateOptions o) {
   return {code, out.str(), err.str()};
 }
 
-std::string read(const std::string& path) {
-  std::ifstream in(path);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using adam::testing::read_file;
 
 class Simulate : public ::testing::Test {
  protected:
-  void SetUp() override {
-    char tmpl[] = "/tmp/adam_sim_XXXXXX";
-    dir = mkdtemp(tmpl);
-  }
-  void TearDown() override { fs::remove_all(dir); }
-  std::string dir;
+  adam::testing::TempDir tmp;
+  const std::string& dir = tmp.path();
 };
 
 TEST_F(Simulate, JsonHasTheResult) {
@@ -115,16 +105,16 @@ TEST_F(Simulate, TwoProcessesGiveByteIdenticalTrajectories) {
   };
   ASSERT_EQ(run(dir + "/a.csv"), 0);
   ASSERT_EQ(run(dir + "/b.csv"), 0);
-  const std::string a = read(dir + "/a.csv");
+  const std::string a = read_file(dir + "/a.csv");
   EXPECT_GT(a.size(), 10000u);
-  EXPECT_EQ(a, read(dir + "/b.csv"));
+  EXPECT_EQ(a, read_file(dir + "/b.csv"));
   // and the same as in this process
   SimulateOptions o;
   o.robot = example("quadruped");
   o.seconds = 3.0;
   o.trajectory = dir + "/c.csv";
   ASSERT_EQ(simulate(o).code, 0);
-  EXPECT_EQ(a, read(dir + "/c.csv"));
+  EXPECT_EQ(a, read_file(dir + "/c.csv"));
   // 4 s at 30 fps plus the first frame, and a header
   EXPECT_EQ(std::count(a.begin(), a.end(), '\n'), 122);
 }

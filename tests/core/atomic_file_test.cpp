@@ -1,4 +1,5 @@
 #include "core/atomic_file.h"
+#include "test_support.h"
 
 #include <gtest/gtest.h>
 #include <cstdlib>
@@ -9,29 +10,20 @@
 namespace adam::core {
 namespace {
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using testing::read_file;
 
 class AtomicFile : public ::testing::Test {
  protected:
-  void SetUp() override {
-    char tmpl[] = "/tmp/adam_atomic_XXXXXX";
-    dir = mkdtemp(tmpl);
-  }
-  void TearDown() override { std::filesystem::remove_all(dir); }
-  std::string dir;
+  testing::TempDir tmp;
+  const std::string& dir = tmp.path();
 };
 
 TEST_F(AtomicFile, WritesAndReplaces) {
   const std::string path = dir + "/a.txt";
   EXPECT_EQ(write_file_atomic(path, "one"), "");
-  EXPECT_EQ(slurp(path), "one");
+  EXPECT_EQ(read_file(path), "one");
   EXPECT_EQ(write_file_atomic(path, "two"), "");
-  EXPECT_EQ(slurp(path), "two");
+  EXPECT_EQ(read_file(path), "two");
   // no temp file left behind
   int files = 0;
   for (const auto& e : std::filesystem::directory_iterator(dir)) files += e.is_regular_file();

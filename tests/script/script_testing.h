@@ -3,11 +3,10 @@
 
 #include <gtest/gtest.h>
 
-#include <fstream>
-#include <sstream>
 #include <string>
 
 #include "script/script.h"
+#include "test_support.h"
 
 namespace adam::script::testing {
 
@@ -24,12 +23,7 @@ inline std::string errors_of(const std::string& text) {
   return core::format_all(r.diagnostics());
 }
 
-inline std::string read_file(const std::string& path) {
-  std::ifstream in(path);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using adam::testing::read_file;
 
 inline int index_of(const Loaded& l, const std::string& path) {
   for (std::size_t i = 0; i < l.paths.size(); ++i)

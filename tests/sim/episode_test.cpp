@@ -9,6 +9,7 @@
 #include "robot/assemble.h"
 #include "script/script.h"
 #include "sim/episode.h"
+#include "test_support.h"
 
 namespace adam::sim {
 namespace {
@@ -22,10 +23,7 @@ robot::Robot load_robot(const std::string& text) {
 }
 
 robot::Robot example(const std::string& name) {
-  std::ifstream in(fs::path(ADAM_SOURCE_DIR) / "examples" / (name + ".adam"));
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return load_robot(ss.str());
+  return load_robot(testing::read_file(testing::source_path("examples/" + name + ".adam")));
 }
 
 bool same_bits(const Trajectory& a, const Trajectory& b) {

@@ -95,6 +95,21 @@ Hung hung_module(robot::Kind kind, double angle, const Settings& s) {
   return h;
 }
 
+// the hinge angle over `steps` controlled steps, and the time after each
+struct Swing {
+  std::vector<double> t, angle;
+};
+
+Swing record_swing(detail::World& w, int steps, double dt) {
+  Swing s;
+  for (int i = 0; i < steps; ++i) {
+    w.step_controlled(i * dt);
+    s.t.push_back((i + 1) * dt);
+    s.angle.push_back(w.hinge_angle(0));
+  }
+  return s;
+}
+
 TEST(Physics, HingePendulumSmallAnglePeriodWithinTwoPercent) {
   const Settings s;
   // zero torque: an elastic hinge with no spring
@@ -102,13 +117,8 @@ TEST(Physics, HingePendulumSmallAnglePeriodWithinTwoPercent) {
   free.elastic_stiffness = 0;
   free.elastic_damping = 0;
   Hung h = hung_module(robot::Kind::elastic, 5, free);
-  std::vector<double> t, angle;
-  for (int i = 0; i < 1200; ++i) {
-    h.world->step_controlled(i * s.dt);
-    t.push_back((i + 1) * s.dt);
-    angle.push_back(h.world->hinge_angle(0));
-  }
-  const auto up = upward_crossings(t, angle);
+  const Swing swing = record_swing(*h.world, 1200, s.dt);
+  const auto up = upward_crossings(swing.t, swing.angle);
   ASSERT_GE(up.size(), 5u);
   // physical pendulum: a cube turning about its face's centre line
   const double L = s.cube_size;
@@ -123,13 +133,8 @@ TEST(Physics, ElasticHingeFrequencyWithinFivePercent) {
   Hung h = hung_module(robot::Kind::elastic, 0, s);
   // kick cube B about the hinge
   dBodySetAngularVel(h.world->body(1), 0, 2.0, 0);
-  std::vector<double> t, angle;
-  for (int i = 0; i < 1000; ++i) {
-    h.world->step_controlled(i * s.dt);
-    t.push_back((i + 1) * s.dt);
-    angle.push_back(h.world->hinge_angle(0));
-  }
-  const auto up = upward_crossings(t, angle);
+  const Swing swing = record_swing(*h.world, 1000, s.dt);
+  const auto up = upward_crossings(swing.t, swing.angle);
   ASSERT_GE(up.size(), 5u);
   const double L = s.cube_size;
   const double inertia = s.cube_mass * L * L * 5.0 / 12.0;
@@ -143,17 +148,13 @@ TEST(Physics, DampedElasticHingeRingsDownAtItsRate) {
   s.gravity = 0;
   Hung h = hung_module(robot::Kind::elastic, 0, s);
   dBodySetAngularVel(h.world->body(1), 0, 2.0, 0);
-  std::vector<double> t, angle;
-  for (int i = 0; i < 300; ++i) {
-    h.world->step_controlled(i * s.dt);
-    t.push_back((i + 1) * s.dt);
-    angle.push_back(h.world->hinge_angle(0));
-  }
+  const Swing swing = record_swing(*h.world, 300, s.dt);
+  const auto& angle = swing.angle;
   const double L = s.cube_size;
   const double inertia = s.cube_mass * L * L * 5.0 / 12.0;
   const double decay = s.elastic_damping / (2 * inertia);  // 1/s
   const double w0 = std::sqrt(s.elastic_stiffness / inertia);
-  const auto up = upward_crossings(t, angle);
+  const auto up = upward_crossings(swing.t, angle);
   ASSERT_GE(up.size(), 4u);
   const double want_f = std::sqrt(w0 * w0 - decay * decay) / (2 * core::kPi);
   EXPECT_NEAR(1.0 / mean_period(up), want_f, 0.05 * want_f);
