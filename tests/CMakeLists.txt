@@ -16,7 +16,8 @@ set(ADAM_TEST_LIBS adam_core)
 adam_test(core_tests core/rng_test.cpp core/numbers_test.cpp core/math_test.cpp core/atomic_file_test.cpp)
 
 set(ADAM_TEST_LIBS adam_robot)
-adam_test(robot_tests robot/module_test.cpp robot/assemble_test.cpp robot/validate_test.cpp)
+adam_test(robot_tests robot/module_test.cpp robot/assemble_test.cpp robot/validate_test.cpp
+  robot/tree_edit_test.cpp)
 
 set(ADAM_TEST_LIBS adam_script)
 adam_test(script_tests script/parse_test.cpp script/print_test.cpp script/malformed_test.cpp

@@ -29,6 +29,58 @@ int add_child(Robot& robot, int parent, Module child) {
   return at;
 }
 
+std::vector<int> free_faces(const Robot& robot, int index) {
+  bool used[kFaceCount] = {};
+  const Module& m = robot.modules[static_cast<std::size_t>(index)];
+  if (m.parent >= 0) used[m.child_face] = true;
+  for (int c : children_of(robot, index)) used[robot.modules[static_cast<std::size_t>(c)].parent_face] = true;
+  std::vector<int> out;
+  for (int f = 0; f < kFaceCount; ++f)
+    if (!used[f]) out.push_back(f);
+  return out;
+}
+
+namespace {
+void reset_attachment(Module& m) {
+  m.parent = -1;
+  m.parent_face = 0;
+  m.child_face = 0;
+  m.orient = 0;
+}
+}  // namespace
+
+Robot extract_subtree(const Robot& robot, int index) {
+  const auto begin = robot.modules.begin() + index;
+  const auto end = robot.modules.begin() + subtree_end(robot, index);
+  Robot out{robot.name, std::vector<Module>(begin, end)};
+  for (auto& m : out.modules) m.parent -= index;
+  reset_attachment(out.modules.front());
+  return out;
+}
+
+void remove_subtree(Robot& robot, int index) {
+  const int end = subtree_end(robot, index);
+  const int removed = end - index;
+  robot.modules.erase(robot.modules.begin() + index, robot.modules.begin() + end);
+  // later modules hang below modules before `index` or after the removed range
+  for (auto& m : robot.modules)
+    if (m.parent >= end) m.parent -= removed;
+}
+
+void replace_subtree(Robot& robot, int index, const Robot& piece) {
+  const int end = subtree_end(robot, index);
+  const int shift = static_cast<int>(piece.modules.size()) - (end - index);
+  const int parent = robot.modules[static_cast<std::size_t>(index)].parent;
+  std::vector<Module> inserted = piece.modules;
+  for (std::size_t k = 1; k < inserted.size(); ++k) inserted[k].parent += index;
+  inserted.front().parent = parent;
+  if (parent < 0) reset_attachment(inserted.front());
+  for (auto& m : robot.modules)
+    if (m.parent >= end) m.parent += shift;
+  robot.modules.erase(robot.modules.begin() + index, robot.modules.begin() + end);
+  robot.modules.insert(robot.modules.begin() + index, inserted.begin(), inserted.end());
+}
+
 std::string default_name(int index) {
   return "m" + std::to_string(index);
 }

@@ -48,6 +48,23 @@ std::vector<int> children_of(const Robot& robot, int index);
 /// `parent`, keeping preorder; returns the new module's index.
 int add_child(Robot& robot, int parent, Module child);
 
+/// Faces of module `index` that hold nothing (neither its parent nor a child), ascending.
+std::vector<int> free_faces(const Robot& robot, int index);
+
+/// The subtree rooted at `index` as a robot of its own, named like `robot`. Its root's
+/// attachment fields are reset to those of a root (parent -1, faces 0, orient 0).
+Robot extract_subtree(const Robot& robot, int index);
+
+/// Removes module `index` and everything attached to it, keeping preorder; `index` must
+/// not be the root (0).
+void remove_subtree(Robot& robot, int index);
+
+/// Puts `piece` where the subtree rooted at `index` was, keeping preorder and the position
+/// among its siblings. The piece's root gets the replaced module's parent; its parent_face,
+/// child_face and orient are taken from piece.modules[0] as given, so set them first. With
+/// `index` 0 the result is the piece itself (root attachment reset), named like `robot`.
+void replace_subtree(Robot& robot, int index, const Robot& piece);
+
 /// The default name of module `index`: "m0", "m1", ... (preorder).
 std::string default_name(int index);
 
