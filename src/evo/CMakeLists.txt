@@ -1,0 +1,17 @@
+# the genetic algorithm: genome operators, selection, the run loop, evaluators, checkpoints
+add_library(adam_evo STATIC
+  config.cpp
+  random_robot.cpp
+  mutation.cpp
+  crossover.cpp
+  selection.cpp
+  individual.cpp
+  evaluator.cpp
+  bytes.cpp
+  robot_codec.cpp
+  process_pool.cpp
+  offspring.cpp
+  run_log.cpp
+  evolution.cpp
+  checkpoint.cpp)
+target_link_libraries(adam_evo PUBLIC adam_robot)

@@ -1,0 +1,58 @@
+#pragma once
+// Settings of an evolution run, with defaults and the allowed range of every field. The
+// caller reads them from a file and checks them with validate() before a run starts.
+
+#include "core/diagnostic.h"
+#include "robot/assemble.h"
+
+namespace adam::evo {
+
+/// Ranges that random values and mutated values of the genome stay in. The hinge angle
+/// always stays in [-90, 90] deg and the phase in [0, 360) deg.
+struct GeneRanges {
+  double max_amplitude = 60.0;  ///< deg, amplitudes are in [0, max_amplitude]; in [0, 180]
+  double min_frequency = 0.5;   ///< Hz, in [0, 10]
+  double max_frequency = 2.0;   ///< Hz, in [min_frequency, 10]; equal to min_frequency fixes it
+
+  bool operator==(const GeneRanges&) const = default;
+};
+
+/// Rates are probabilities per child unless they say otherwise; sigmas are fractions of
+/// the value's range (angle 180 deg, amplitude max_amplitude, frequency max - min,
+/// phase 360 deg).
+struct MutationConfig {
+  double number_rate = 1.0;       ///< per number: Gaussian noise is added; in [0, 1]
+  double angle_sigma = 0.05;      ///< in [0, 1]
+  double amplitude_sigma = 0.05;  ///< in [0, 1]
+  double frequency_sigma = 0.05;  ///< in [0, 1]
+  double phase_sigma = 0.05;      ///< in [0, 1]
+  double parent_face_rate = 0.05; ///< per non-root module: moved to another free face of its parent; in [0, 1]
+  double child_face_rate = 0.05;  ///< per non-root module: attached by another of its free faces; in [0, 1]
+  double orient_rate = 0.05;      ///< per non-root module: another orient; in [0, 1]
+  double kind_rate = 0.05;        ///< per module: another joint kind; in [0, 1]
+  double delete_rate = 0.15;      ///< a limb (a non-root module and its subtree) is removed; in [0, 1]
+  double grow_rate = 0.15;        ///< a new random module is grown on a free face; in [0, 1]
+
+  bool operator==(const MutationConfig&) const = default;
+};
+
+struct Config {
+  int population = 50;              ///< individuals, in [2, 10000]
+  int iterations = 300;             ///< iterations of `population` children each, in [0, 1000000]
+  double crossover_rate = 0.5;      ///< probability that a child starts as a crossover, in [0, 1]
+  MutationConfig mutation;
+  GeneRanges genes;
+  int min_random_modules = 2;       ///< modules of a random robot, in [1, max_random_modules]
+  int max_random_modules = 8;       ///< in [min_random_modules, max_modules]
+  int max_modules = 20;             ///< modules of any robot; a child above it is invalid; in [1, 200]
+  int workers = 0;                  ///< evaluation processes, in [0, 256]; 0 = one per core
+  double worker_time_limit = 30.0;  ///< s, an evaluation running longer scores 0; in (0, 86400]
+  robot::Geometry geometry;         ///< module size for the validity checks (the simulation's)
+};
+
+bool operator==(const Config& a, const Config& b);
+
+/// One error per field outside its range, naming the field, the value and the range.
+core::Diagnostics validate(const Config& config);
+
+}  // namespace adam::evo

@@ -1,0 +1,36 @@
+#include "evo/evaluator.h"
+
+#include <cmath>
+#include <exception>
+
+#include "core/numbers.h"
+
+namespace adam::evo {
+
+Evaluation evaluate_guarded(const EvaluateOne& fn, const robot::Robot& robot) {
+  try {
+    return fn(robot);
+  } catch (const std::exception& e) {
+    return {0.0, std::string("evaluation failed: ") + e.what()};
+  } catch (...) {
+    return {0.0, "evaluation failed: unknown exception"};
+  }
+}
+
+Evaluation sanitized(Evaluation e) {
+  if (!std::isfinite(e.fitness)) {
+    if (e.failure.empty()) e.failure = "fitness " + core::format_double(e.fitness) + " is not finite";
+    e.fitness = 0.0;
+  }
+  if (!e.failure.empty()) e.fitness = 0.0;
+  return e;
+}
+
+std::vector<Evaluation> FunctionEvaluator::evaluate(const std::vector<robot::Robot>& robots) {
+  std::vector<Evaluation> out;
+  out.reserve(robots.size());
+  for (const auto& r : robots) out.push_back(evaluate_guarded(m_fn, r));
+  return out;
+}
+
+}  // namespace adam::evo

@@ -1,0 +1,48 @@
+#pragma once
+// How robots get their fitness: a batch interface, so that an implementation can spread
+// one batch over worker processes, and the in-process implementation.
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "robot/robot.h"
+
+namespace adam::evo {
+
+struct Evaluation {
+  double fitness = 0.0;
+  std::string failure;  ///< why it failed, empty when ok; a failed evaluation scores 0
+
+  bool operator==(const Evaluation&) const = default;
+};
+
+/// Scores one robot. It must depend on the robot alone (no state carried from one call to
+/// the next), since which process and which call order score a robot are not fixed.
+using EvaluateOne = std::function<Evaluation(const robot::Robot&)>;
+
+class Evaluator {
+ public:
+  virtual ~Evaluator() = default;
+  /// One evaluation per robot, in the same order.
+  virtual std::vector<Evaluation> evaluate(const std::vector<robot::Robot>& robots) = 0;
+};
+
+/// Calls `fn` and turns an exception into a failed evaluation.
+Evaluation evaluate_guarded(const EvaluateOne& fn, const robot::Robot& robot);
+
+/// The rules every evaluation obeys before it enters the population: a failure scores 0,
+/// and so does a fitness that is not finite (with that as the reason).
+Evaluation sanitized(Evaluation evaluation);
+
+/// Evaluates the batch one robot after the other in this process.
+class FunctionEvaluator final : public Evaluator {
+ public:
+  explicit FunctionEvaluator(EvaluateOne fn) : m_fn(std::move(fn)) {}
+  std::vector<Evaluation> evaluate(const std::vector<robot::Robot>& robots) override;
+
+ private:
+  EvaluateOne m_fn;
+};
+
+}  // namespace adam::evo

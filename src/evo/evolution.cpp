@@ -1,0 +1,167 @@
+#include "evo/evolution.h"
+
+#include <set>
+#include <stdexcept>
+
+#include "evo/checkpoint.h"
+#include "evo/offspring.h"
+#include "evo/random_robot.h"
+#include "evo/streams.h"
+
+namespace adam::evo {
+
+bool operator==(const GaState& a, const GaState& b) {
+  return a.config == b.config && a.seed == b.seed && a.initialized == b.initialized && a.iteration == b.iteration &&
+         a.next_id == b.next_id && a.evaluations == b.evaluations && a.population == b.population &&
+         a.archive == b.archive && a.log == b.log && a.bests == b.bests;
+}
+
+namespace {
+
+std::vector<Evaluation> evaluate_batch(Evaluator& evaluator, const std::vector<robot::Robot>& robots) {
+  std::vector<Evaluation> out = evaluator.evaluate(robots);
+  if (out.size() != robots.size())
+    throw std::logic_error("the evaluator returned " + std::to_string(out.size()) + " results for " +
+                           std::to_string(robots.size()) + " robots");
+  for (auto& e : out) e = sanitized(std::move(e));
+  return out;
+}
+
+std::vector<double> fitness_of(const std::vector<Individual>& population) {
+  std::vector<double> f;
+  f.reserve(population.size());
+  for (const auto& ind : population) f.push_back(ind.fitness);
+  return f;
+}
+
+// the records of `wanted` and of all their ancestors, ascending id; `archive` ascends too,
+// and parents are born before their children, so one pass from the end finds them all
+std::vector<Record> ancestors_of(const std::vector<Record>& archive, std::set<std::uint64_t> wanted) {
+  std::vector<Record> kept;
+  for (auto it = archive.rbegin(); it != archive.rend() && !wanted.empty(); ++it) {
+    if (wanted.erase(it->id) == 0) continue;
+    kept.push_back(*it);
+    wanted.insert(it->parents.begin(), it->parents.end());
+  }
+  return {kept.rbegin(), kept.rend()};
+}
+
+}  // namespace
+
+core::Result<Evolution> Evolution::create(const Config& config, std::uint64_t seed) {
+  core::Diagnostics problems = validate(config);
+  if (!problems.empty()) return problems;
+  GaState state;
+  state.config = config;
+  state.seed = seed;
+  return Evolution(std::move(state));
+}
+
+core::Result<Evolution> Evolution::restore(std::string_view checkpoint, const std::string& file) {
+  core::Result<GaState> state = decode_checkpoint(checkpoint, file);
+  if (!state) return state.diagnostics();
+  return Evolution(std::move(state).value());
+}
+
+std::string Evolution::checkpoint() const { return encode_checkpoint(m_state); }
+
+const LogRow& Evolution::initialize(Evaluator& evaluator) {
+  if (m_state.initialized) throw std::logic_error("the run is already initialized");
+  const Config& c = m_state.config;
+  std::vector<robot::Robot> robots;
+  for (int i = 0; i < c.population; ++i) {
+    core::Rng rng = stream(m_state.seed, 0, i, Purpose::initial_robot);
+    robots.push_back(random_robot(rng, c));
+  }
+  const std::vector<Evaluation> results = evaluate_batch(evaluator, robots);
+
+  LogRow counts;
+  for (std::size_t i = 0; i < robots.size(); ++i) {
+    Individual ind{m_state.next_id++, {}, Operator::random, 0, std::move(robots[i]), results[i].fitness,
+                   results[i].failure};
+    if (!ind.failure.empty()) ++counts.failed;
+    m_state.archive.push_back(record_of(ind));
+    m_state.population.push_back(std::move(ind));
+  }
+  const Individual& best = this->best();
+  m_state.bests.push_back({0, best.id, best.fitness, best.robot});
+  m_state.evaluations += c.population;
+  m_state.initialized = true;
+  m_state.iteration = 0;
+
+  LogRow row = summarize(m_state.population);
+  row.iteration = 0;
+  row.evaluations = m_state.evaluations;
+  row.failed = counts.failed;
+  m_state.log.push_back(row);
+  return m_state.log.back();
+}
+
+const LogRow& Evolution::step(Evaluator& evaluator) {
+  if (!m_state.initialized) throw std::logic_error("step() before initialize()");
+  if (finished()) throw std::logic_error("the run has finished");
+  const Config& c = m_state.config;
+  const int iteration = m_state.iteration + 1;
+
+  // 1. all children from the population as it is now
+  const Ranking ranking = this->ranking();
+  std::vector<Child> children;
+  std::vector<robot::Robot> robots;
+  for (int k = 0; k < c.population; ++k) {
+    children.push_back(make_child(m_state.population, ranking, c, m_state.seed, iteration, k));
+    robots.push_back(children.back().robot);
+  }
+
+  // 2. one batch; nothing has changed yet if it throws
+  const std::vector<Evaluation> results = evaluate_batch(evaluator, robots);
+
+  // 3. insert in child order, each replacing a member drawn by rank from the population
+  //    as the previous insertions left it
+  int invalid = 0, failed = 0;
+  double best = this->best().fitness;
+  for (std::size_t k = 0; k < children.size(); ++k) {
+    Child& child = children[k];
+    Individual ind{m_state.next_id++, std::move(child.parents), child.op, iteration, std::move(child.robot),
+                   results[k].fitness, results[k].failure};
+    if (child.replaced_invalid) ++invalid;
+    if (!ind.failure.empty()) ++failed;
+    m_state.archive.push_back(record_of(ind));
+    core::Rng rng = stream(m_state.seed, iteration, static_cast<int>(k), Purpose::replacement);
+    const int victim = select_replaced(rank_by_fitness(fitness_of(m_state.population)), rng);
+    if (ind.fitness > best) {
+      best = ind.fitness;
+      m_state.bests.push_back({iteration, ind.id, ind.fitness, ind.robot});
+    }
+    m_state.population[static_cast<std::size_t>(victim)] = std::move(ind);
+  }
+
+  // 4. forget who no member descends from
+  std::set<std::uint64_t> living;
+  for (const auto& ind : m_state.population) living.insert(ind.id);
+  m_state.archive = ancestors_of(m_state.archive, std::move(living));
+
+  m_state.evaluations += c.population;
+  m_state.iteration = iteration;
+  LogRow row = summarize(m_state.population);
+  row.iteration = iteration;
+  row.evaluations = m_state.evaluations;
+  row.invalid = invalid;
+  row.failed = failed;
+  m_state.log.push_back(row);
+  return m_state.log.back();
+}
+
+Ranking Evolution::ranking() const { return rank_by_fitness(fitness_of(m_state.population)); }
+
+const Individual& Evolution::best() const {
+  if (m_state.population.empty()) throw std::logic_error("best() of an empty population");
+  return m_state.population[static_cast<std::size_t>(ranking().order.front())];
+}
+
+std::vector<Record> Evolution::ancestry(std::uint64_t id) const { return ancestors_of(m_state.archive, {id}); }
+
+void Evolution::set_wall_seconds(double seconds) {
+  if (!m_state.log.empty()) m_state.log.back().wall_seconds = seconds;
+}
+
+}  // namespace adam::evo
