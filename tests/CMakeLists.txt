@@ -26,3 +26,8 @@ adam_test(script_tests script/parse_test.cpp script/print_test.cpp script/malfor
 set(ADAM_TEST_LIBS adam_app)
 adam_test(app_tests app/cli_test.cpp app/examples_test.cpp layering_test.cpp)
 add_dependencies(app_tests adam)
+
+set(ADAM_TEST_LIBS adam_evo)
+adam_test(evo_tests evo/config_test.cpp evo/random_robot_test.cpp evo/mutation_test.cpp
+  evo/crossover_test.cpp evo/selection_test.cpp evo/offspring_test.cpp evo/evolution_test.cpp
+  evo/process_pool_test.cpp evo/checkpoint_test.cpp)

@@ -22,13 +22,13 @@ struct GeneRanges {
 /// phase 360 deg).
 struct MutationConfig {
   double number_rate = 1.0;       ///< per number: Gaussian noise is added; in [0, 1]
-  double angle_sigma = 0.05;      ///< in [0, 1]
+  double angle_sigma = 0.03;      ///< in [0, 1]; small: a bent hinge swings its whole limb
   double amplitude_sigma = 0.05;  ///< in [0, 1]
   double frequency_sigma = 0.05;  ///< in [0, 1]
   double phase_sigma = 0.05;      ///< in [0, 1]
-  double parent_face_rate = 0.05; ///< per non-root module: moved to another free face of its parent; in [0, 1]
-  double child_face_rate = 0.05;  ///< per non-root module: attached by another of its free faces; in [0, 1]
-  double orient_rate = 0.05;      ///< per non-root module: another orient; in [0, 1]
+  double parent_face_rate = 0.02; ///< per non-root module: moved to another free face of its parent; in [0, 1]
+  double child_face_rate = 0.02;  ///< per non-root module: attached by another of its free faces; in [0, 1]
+  double orient_rate = 0.02;      ///< per non-root module: another orient; in [0, 1]
   double kind_rate = 0.05;        ///< per module: another joint kind; in [0, 1]
   double delete_rate = 0.15;      ///< a limb (a non-root module and its subtree) is removed; in [0, 1]
   double grow_rate = 0.15;        ///< a new random module is grown on a free face; in [0, 1]

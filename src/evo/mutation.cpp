@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "evo/random_robot.h"
+#include "robot/validate.h"
 
 namespace adam::evo {
 
@@ -22,6 +23,14 @@ double perturb_phase(double phase, double sigma_fraction, core::Rng& rng) {
 
 namespace {
 
+constexpr int kGrowTries = 10;
+
+bool intersects_others(const robot::Robot& robot, int module, const robot::Geometry& geometry) {
+  for (const auto& p : robot::find_intersections(robot, geometry))
+    if (p.module == module || p.other == module) return true;
+  return false;
+}
+
 // a different value in [0, n) than `current`, all equally likely
 int another(int current, int n, core::Rng& rng) {
   return (current + 1 + static_cast<int>(rng.below(static_cast<std::uint64_t>(n - 1)))) % n;
@@ -35,7 +44,18 @@ void mutate_structure(robot::Robot& robot, core::Rng& rng, const Config& config,
     counts.deleted = robot::subtree_end(robot, limb) - limb;
     robot::remove_subtree(robot, limb);
   }
-  if (rng.chance(m.grow_rate) && grow_random_module(robot, rng, config.genes) >= 0) counts.grown = 1;
+  if (!rng.chance(m.grow_rate)) return;
+  // a face that another module blocks is not free: a new module that would intersect
+  // one is drawn again, a few times; the last draw stands (the child may be invalid)
+  robot::Robot grown;
+  for (int t = 0; t < kGrowTries; ++t) {
+    grown = robot;
+    const int added = grow_random_module(grown, rng, config.genes);
+    if (added < 0) return;
+    if (!intersects_others(grown, added, config.geometry)) break;
+  }
+  robot = std::move(grown);
+  counts.grown = 1;
 }
 
 void mutate_modules(robot::Robot& robot, core::Rng& rng, const Config& config, MutationCounts& counts) {

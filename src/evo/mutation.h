@@ -3,6 +3,10 @@
 // per module a new joint kind, parent face, child face and orient, then Gaussian noise on
 // every number. The result may be invalid (modules that intersect, too many modules);
 // the caller checks it.
+//
+// A grown module goes on a free face: one that holds nothing and that no other module
+// blocks. A draw that would intersect another module is made again (up to 10 times);
+// without that, most growths on a robot of ten modules would be invalid.
 
 #include "core/rng.h"
 #include "evo/config.h"

@@ -213,13 +213,23 @@ std::vector<Evaluation> ProcessPool::evaluate(const std::vector<robot::Robot>& r
       for (auto& w : m_workers) {
         if (next >= n) break;
         if (w.job >= 0) continue;
-        if (w.pid < 0) start(w);
         ByteWriter job;
         job.u32(static_cast<std::uint32_t>(next));
         write_robot(job, robots[next]);
-        w.job = static_cast<long>(next++);
-        w.deadline = Clock::now() + limit;
-        if (!send_frame(w.fd, job.bytes())) lose(w, false, "");
+        const auto send = [&] {
+          if (w.pid < 0) start(w);
+          w.job = static_cast<long>(next);
+          w.deadline = Clock::now() + limit;
+          return send_frame(w.fd, job.bytes());
+        };
+        // a worker that is gone before it got the robot (killed while idle) is not the
+        // robot's fault: the robot gets one more try with a fresh worker
+        if (!send()) {
+          stop(w, false);
+          ++m_lost;
+          if (!send()) lose(w, false, "");
+        }
+        ++next;
       }
 
       // 2. wait for a reply, an end or the first deadline

@@ -1,0 +1,164 @@
+#include "evo/checkpoint.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "evo/robot_codec.h"
+#include "evo_test_util.h"
+
+namespace adam::evo {
+namespace {
+
+using testing::analytic_fitness;
+using testing::small_config;
+
+Evolution started(const Config& c, std::uint64_t seed, Evaluator& e, int iterations) {
+  auto run = Evolution::create(c, seed);
+  EXPECT_TRUE(run.ok());
+  run->initialize(e);
+  for (int i = 0; i < iterations && !run->finished(); ++i) run->step(e);
+  return std::move(run).value();
+}
+
+TEST(Checkpoint, RoundTripIsExact) {
+  FunctionEvaluator eval(analytic_fitness);
+  Evolution run = started(small_config(10, 5), 11, eval, 3);
+  run.set_wall_seconds(0.1);
+  const std::string bytes = run.checkpoint();
+  const auto restored = Evolution::restore(bytes);
+  ASSERT_TRUE(restored.ok()) << core::format_all(restored.diagnostics());
+  EXPECT_TRUE(restored->state() == run.state());
+  EXPECT_EQ(restored->checkpoint(), bytes);
+  EXPECT_EQ(restored->log().back().wall_seconds, 0.1);
+}
+
+TEST(Checkpoint, AResumedRunEndsBitIdenticalToAnUninterruptedOne) {
+  FunctionEvaluator eval(analytic_fitness);
+  const Config c = small_config(12, 8);
+  const Evolution whole = started(c, 21, eval, 8);
+  ASSERT_TRUE(whole.finished());
+  for (int stop_after : {0, 1, 4, 7}) {
+    const Evolution first = started(c, 21, eval, stop_after);
+    auto resumed = Evolution::restore(first.checkpoint());
+    ASSERT_TRUE(resumed.ok());
+    while (!resumed->finished()) resumed->step(eval);
+    EXPECT_EQ(resumed->checkpoint(), whole.checkpoint()) << "stopped after " << stop_after;
+    EXPECT_EQ(resumed->log(), whole.log());
+  }
+  // even before the first population
+  auto fresh = Evolution::create(c, 21);
+  auto resumed = Evolution::restore(fresh->checkpoint());
+  ASSERT_TRUE(resumed.ok());
+  EXPECT_FALSE(resumed->initialized());
+  resumed->initialize(eval);
+  while (!resumed->finished()) resumed->step(eval);
+  EXPECT_EQ(resumed->checkpoint(), whole.checkpoint());
+}
+
+TEST(Checkpoint, TruncatedCheckpointsAreRefused) {
+  FunctionEvaluator eval(analytic_fitness);
+  const std::string bytes = started(small_config(6, 3), 31, eval, 2).checkpoint();
+  for (std::size_t size = 0; size < bytes.size(); ++size) {
+    const auto r = decode_checkpoint(std::string_view(bytes).substr(0, size), "run/checkpoint.bin");
+    ASSERT_FALSE(r.ok()) << size;
+    ASSERT_EQ(r.diagnostics().size(), 1u);
+    const std::string message = r.diagnostics()[0].format();
+    EXPECT_EQ(message.rfind("run/checkpoint.bin: error: cannot resume from this checkpoint: ", 0), 0u) << message;
+    if (size >= 8) {
+      EXPECT_NE(message.find("truncated"), std::string::npos) << message;
+    }
+  }
+}
+
+TEST(Checkpoint, EveryFlippedByteIsRefused) {
+  FunctionEvaluator eval(analytic_fitness);
+  const std::string bytes = started(small_config(4, 2), 41, eval, 2).checkpoint();
+  ASSERT_TRUE(decode_checkpoint(bytes).ok());
+  for (std::size_t i = 0; i < bytes.size(); ++i)
+    for (int mask : {0x01, 0x80}) {
+      std::string bad = bytes;
+      bad[i] = static_cast<char>(bad[i] ^ mask);
+      ASSERT_FALSE(decode_checkpoint(bad).ok()) << "byte " << i;
+    }
+  std::string flipped = bytes;
+  flipped[bytes.size() / 2] ^= 0x10;
+  EXPECT_EQ(decode_checkpoint(flipped).diagnostics()[0].message,
+            "cannot resume from this checkpoint: its checksum does not match (the file is corrupt)");
+}
+
+TEST(Checkpoint, OtherFilesAndVersionsAreRefusedByName) {
+  EXPECT_EQ(decode_checkpoint("robot walker\nbody { module m0 rigid }\n").diagnostics()[0].message,
+            "cannot resume from this checkpoint: it is not an Adam evolution checkpoint");
+  FunctionEvaluator eval(analytic_fitness);
+  std::string bytes = started(small_config(4, 1), 51, eval, 0).checkpoint();
+  EXPECT_NE(decode_checkpoint(bytes + "x").diagnostics()[0].message.find("1 unexpected bytes at the end"),
+            std::string::npos);
+  bytes[8] = 2;  // version 2
+  EXPECT_EQ(decode_checkpoint(bytes).diagnostics()[0].message,
+            "cannot resume from this checkpoint: version 2 is not supported (this build reads version 1)");
+}
+
+TEST(Checkpoint, AConsistentlyForgedStateIsStillChecked) {
+  // a checksum can be recomputed; the contents are checked as well
+  FunctionEvaluator eval(analytic_fitness);
+  GaState s = started(small_config(4, 3), 61, eval, 1).state();
+  s.population.pop_back();
+  EXPECT_EQ(decode_checkpoint(encode_checkpoint(s)).diagnostics()[0].message,
+            "cannot resume from this checkpoint: it is inconsistent: the population has 3 members, the config says 4");
+  s = started(small_config(4, 3), 61, eval, 1).state();
+  s.config.crossover_rate = 2;
+  EXPECT_EQ(decode_checkpoint(encode_checkpoint(s)).diagnostics()[0].message,
+            "cannot resume from this checkpoint: its config is invalid: crossover_rate 2 outside [0, 1]");
+}
+
+TEST(Checkpoint, EveryConfigFieldSurvives) {
+  Config c;
+  c.population = 7;
+  c.iterations = 9;
+  c.crossover_rate = 0.25;
+  c.mutation = {0.5, 0.11, 0.12, 0.13, 0.14, 0.21, 0.22, 0.23, 0.24, 0.31, 0.32};
+  c.genes = {45, 0.75, 1.5};
+  c.min_random_modules = 3;
+  c.max_random_modules = 5;
+  c.max_modules = 11;
+  c.workers = 4;
+  c.worker_time_limit = 12.5;
+  c.geometry = {0.05, 0.2};
+  ASSERT_TRUE(validate(c).empty());
+  GaState s;
+  s.config = c;
+  s.seed = 0xfedcba9876543210ULL;
+  const auto r = decode_checkpoint(encode_checkpoint(s));
+  ASSERT_TRUE(r.ok()) << core::format_all(r.diagnostics());
+  EXPECT_TRUE(r->config == c);
+  EXPECT_EQ(r->seed, s.seed);
+}
+
+TEST(RobotCodec, RoundTripIsBitExact) {
+  robot::Robot r;
+  r.name = "codec";
+  r.modules.resize(3);
+  r.modules[0].angle = -0.0;
+  r.modules[0].kind = robot::Kind::powered;
+  r.modules[0].amplitude = 0.1 + 0.2;
+  r.modules[0].phase = 359.99999999999994;
+  r.modules[1] = {robot::Kind::elastic, 1e-300, 0, 1, 0, 0, 9, 4, 3};
+  r.modules[2] = {robot::Kind::rigid, 90, 0, 1, 0, 1, 5, 0, 1};
+  const auto back = decode_robot(encode_robot(r));
+  ASSERT_TRUE(back.has_value());
+  EXPECT_TRUE(robot::identical(*back, r));
+  EXPECT_TRUE(std::signbit(back->modules[0].angle));
+  // malformed: cut short, or a module hung on a later one
+  const std::string bytes = encode_robot(r);
+  EXPECT_FALSE(decode_robot(std::string_view(bytes).substr(0, bytes.size() - 1)).has_value());
+  robot::Robot bad = r;
+  bad.modules[1].parent = 2;
+  EXPECT_FALSE(decode_robot(encode_robot(bad)).has_value());
+  bad = r;
+  bad.modules[2].orient = 4;
+  EXPECT_FALSE(decode_robot(encode_robot(bad)).has_value());
+}
+
+}  // namespace
+}  // namespace adam::evo

@@ -1,0 +1,210 @@
+#include "evo/evolution.h"
+
+#include <gtest/gtest.h>
+
+#include <set>
+
+#include "evo_test_util.h"
+
+namespace adam::evo {
+namespace {
+
+using testing::analytic_fitness;
+using testing::small_config;
+using testing::valid_under;
+
+Evolution run_to_end(const Config& c, std::uint64_t seed, Evaluator& evaluator) {
+  auto run = Evolution::create(c, seed);
+  EXPECT_TRUE(run.ok());
+  run->initialize(evaluator);
+  while (!run->finished()) run->step(evaluator);
+  return std::move(run).value();
+}
+
+TEST(Evolution, ImprovesAnAnalyticFitness) {
+  FunctionEvaluator eval(analytic_fitness);
+  const Config c = small_config(30, 40);
+  const Evolution run = run_to_end(c, 1, eval);
+  const auto& log = run.log();
+  ASSERT_EQ(log.size(), 41u);
+  EXPECT_GT(log.back().best, log.front().best + 5.0) << log.front().best << " -> " << log.back().best;
+  EXPECT_GT(log.back().mean, log.front().mean + 2.0) << log.front().mean << " -> " << log.back().mean;
+  EXPECT_GT(log.back().mean_modules, log.front().mean_modules);
+  for (std::size_t i = 1; i < log.size(); ++i) EXPECT_GE(log[i].best, log[i - 1].best);  // the best is kept
+}
+
+TEST(Evolution, LogRowsCountWhatHappened) {
+  FunctionEvaluator eval(analytic_fitness);
+  Config c = small_config(16, 8);
+  c.max_modules = 9;
+  c.mutation.grow_rate = 0.6;
+  const Evolution run = run_to_end(c, 2, eval);
+  int invalid = 0;
+  for (std::size_t i = 0; i < run.log().size(); ++i) {
+    const LogRow& row = run.log()[i];
+    EXPECT_EQ(row.iteration, static_cast<int>(i));
+    EXPECT_EQ(row.evaluations, static_cast<std::int64_t>(16 * (i + 1)));
+    EXPECT_LE(row.worst, row.median);
+    EXPECT_LE(row.median, row.best);
+    EXPECT_GE(row.diversity, 1);
+    EXPECT_LE(row.diversity, 16);
+    EXPECT_EQ(row.failed, 0);
+    invalid += row.invalid;
+  }
+  EXPECT_EQ(run.log()[0].invalid, 0);
+  EXPECT_GT(invalid, 0);
+  // replaced children appear in the population records as such
+  int replaced_members = 0;
+  for (const auto& r : run.state().archive) replaced_members += r.op == Operator::replaced_invalid;
+  EXPECT_LE(replaced_members, invalid);
+  for (const auto& ind : run.population()) EXPECT_TRUE(valid_under(ind.robot, c));
+}
+
+TEST(Evolution, SameSeedSameRunOtherSeedOtherRun) {
+  FunctionEvaluator eval(analytic_fitness);
+  const Config c = small_config(12, 6);
+  const Evolution a = run_to_end(c, 7, eval);
+  const Evolution b = run_to_end(c, 7, eval);
+  const Evolution other = run_to_end(c, 8, eval);
+  EXPECT_EQ(a.log(), b.log());
+  EXPECT_TRUE(robot::identical(a.best().robot, b.best().robot));
+  EXPECT_EQ(a.checkpoint(), b.checkpoint());
+  EXPECT_FALSE(robot::identical(a.best().robot, other.best().robot));
+  EXPECT_NE(a.log(), other.log());
+}
+
+TEST(Evolution, IdsParentsAndBirths) {
+  FunctionEvaluator eval(analytic_fitness);
+  const Config c = small_config(10, 5);
+  const Evolution run = run_to_end(c, 3, eval);
+  const GaState& s = run.state();
+  EXPECT_EQ(s.next_id, 60u);  // 10 random + 5 iterations of 10 children
+  EXPECT_EQ(s.evaluations, 60);
+  std::set<std::uint64_t> ids;
+  for (const auto& ind : s.population) {
+    EXPECT_TRUE(ids.insert(ind.id).second);
+    EXPECT_EQ(static_cast<int>(ind.id / 10), ind.born);  // ids run in order of birth
+    for (auto p : ind.parents) EXPECT_LT(p, ind.id);
+  }
+  // the archive holds every member and every ancestor of one
+  std::set<std::uint64_t> archived;
+  for (const auto& r : s.archive) archived.insert(r.id);
+  for (const auto& r : s.archive)
+    for (auto p : r.parents) EXPECT_TRUE(archived.count(p)) << p;
+  for (auto id : ids) EXPECT_TRUE(archived.count(id));
+  EXPECT_LT(s.archive.size(), 60u);  // forgotten: those with no living descendant
+}
+
+TEST(Evolution, TheLineageOfTheBestReachesTheFirstPopulation) {
+  FunctionEvaluator eval(analytic_fitness);
+  const Evolution run = run_to_end(small_config(12, 10), 4, eval);
+  const Individual& best = run.best();
+  const std::vector<Record> line = run.ancestry(best.id);
+  ASSERT_FALSE(line.empty());
+  EXPECT_EQ(line.back().id, best.id);
+  EXPECT_EQ(line.back().fitness, best.fitness);
+  std::set<std::uint64_t> in_line;
+  for (const auto& r : line) in_line.insert(r.id);
+  bool reaches_start = false;
+  for (const auto& r : line) {
+    for (auto p : r.parents) EXPECT_TRUE(in_line.count(p)) << "parent " << p << " of " << r.id;
+    if (r.parents.empty()) {
+      EXPECT_TRUE(r.op == Operator::random || r.op == Operator::replaced_invalid);
+      reaches_start |= r.born == 0;
+    }
+  }
+  EXPECT_EQ(line.back().parents, best.parents);
+  // for this seed the best descends from the first population
+  EXPECT_TRUE(reaches_start);
+  EXPECT_TRUE(run.ancestry(999999).empty());
+}
+
+TEST(Evolution, NewBestsAreStrictImprovementsAndEndAtTheBest) {
+  FunctionEvaluator eval(analytic_fitness);
+  const Evolution run = run_to_end(small_config(12, 10), 5, eval);
+  const auto& bests = run.bests();
+  ASSERT_GE(bests.size(), 2u);
+  EXPECT_EQ(bests.front().iteration, 0);
+  for (std::size_t i = 1; i < bests.size(); ++i) {
+    EXPECT_GT(bests[i].fitness, bests[i - 1].fitness);
+    EXPECT_GE(bests[i].iteration, bests[i - 1].iteration);
+    EXPECT_EQ(analytic_fitness(bests[i].robot).fitness, bests[i].fitness);
+  }
+  EXPECT_EQ(bests.back().fitness, run.best().fitness);
+  EXPECT_EQ(bests.back().id, run.best().id);
+}
+
+TEST(Evolution, MisuseIsAnError) {
+  FunctionEvaluator eval(analytic_fitness);
+  auto run = Evolution::create(small_config(4, 1), 1);
+  ASSERT_TRUE(run.ok());
+  EXPECT_THROW(run->step(eval), std::logic_error);
+  run->initialize(eval);
+  EXPECT_THROW(run->initialize(eval), std::logic_error);
+  run->step(eval);
+  EXPECT_TRUE(run->finished());
+  EXPECT_THROW(run->step(eval), std::logic_error);
+
+  Config bad;
+  bad.population = 0;
+  const auto refused = Evolution::create(bad, 1);
+  ASSERT_FALSE(refused.ok());
+  EXPECT_EQ(refused.diagnostics()[0].message, "population 0 outside [2, 10000]");
+}
+
+// an evaluator that returns what it is told, to check the rules on results
+class Scripted final : public Evaluator {
+ public:
+  std::vector<Evaluation> evaluate(const std::vector<robot::Robot>& robots) override {
+    if (wrong_count) return {};
+    if (fail) throw std::runtime_error("out of cheese");
+    std::vector<Evaluation> out;
+    for (std::size_t i = 0; i < robots.size(); ++i)
+      out.push_back(i == 0 ? Evaluation{std::nan(""), ""} : i == 1 ? Evaluation{5.0, "fell over"} : Evaluation{1.0, ""});
+    return out;
+  }
+  bool wrong_count = false;
+  bool fail = false;
+};
+
+TEST(Evolution, FailuresScoreZeroAndAThrowingEvaluatorChangesNothing) {
+  Scripted eval;
+  auto run = Evolution::create(small_config(6, 3), 1);
+  ASSERT_TRUE(run.ok());
+  const LogRow& row = run->initialize(eval);
+  EXPECT_EQ(row.failed, 2);
+  EXPECT_EQ(run->population()[0].fitness, 0.0);
+  EXPECT_EQ(run->population()[0].failure, "fitness nan is not finite");
+  EXPECT_EQ(run->population()[1].fitness, 0.0);
+  EXPECT_EQ(run->population()[1].failure, "fell over");
+  EXPECT_EQ(row.best, 1.0);
+
+  const std::string before = run->checkpoint();
+  eval.fail = true;
+  EXPECT_THROW(run->step(eval), std::runtime_error);
+  EXPECT_EQ(run->checkpoint(), before);
+  eval.fail = false;
+  eval.wrong_count = true;
+  EXPECT_THROW(run->step(eval), std::logic_error);
+  EXPECT_EQ(run->checkpoint(), before);
+}
+
+TEST(Evolution, WallSecondsAreTheCallers) {
+  FunctionEvaluator eval(analytic_fitness);
+  auto run = Evolution::create(small_config(4, 2), 1);
+  run->initialize(eval);
+  EXPECT_EQ(run->log().back().wall_seconds, 0.0);
+  run->set_wall_seconds(1.25);
+  EXPECT_EQ(run->log().back().wall_seconds, 1.25);
+}
+
+TEST(Evaluator, ExceptionsBecomeFailures) {
+  FunctionEvaluator eval([](const robot::Robot&) -> Evaluation { throw std::runtime_error("no physics"); });
+  const auto out = eval.evaluate({robot::Robot{}});
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_EQ(out[0].fitness, 0.0);
+  EXPECT_EQ(out[0].failure, "evaluation failed: no physics");
+}
+
+}  // namespace
+}  // namespace adam::evo
