@@ -27,7 +27,8 @@ set(ADAM_TEST_LIBS adam_app)
 adam_test(app_tests app/cli_test.cpp app/examples_test.cpp layering_test.cpp)
 add_dependencies(app_tests adam)
 
-set(ADAM_TEST_LIBS adam_evo)
+# the script library only for the test that saved robots read back
+set(ADAM_TEST_LIBS adam_evo adam_script)
 adam_test(evo_tests evo/config_test.cpp evo/random_robot_test.cpp evo/mutation_test.cpp
   evo/crossover_test.cpp evo/selection_test.cpp evo/offspring_test.cpp evo/evolution_test.cpp
-  evo/process_pool_test.cpp evo/checkpoint_test.cpp)
+  evo/process_pool_test.cpp evo/checkpoint_test.cpp evo/script_roundtrip_test.cpp)

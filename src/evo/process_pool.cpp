@@ -120,9 +120,16 @@ int processor_count() {
   return n >= 1 ? static_cast<int>(n) : 1;
 }
 
-ProcessPool::ProcessPool(EvaluateOne fn, PoolOptions options)
-    : m_fn(std::move(fn)), m_options(options), m_workers(static_cast<std::size_t>(std::max(options.workers, 1))) {
-  if (!(m_options.time_limit > 0)) throw std::invalid_argument("worker time limit must be > 0 s");
+PoolOptions pool_options(const Config& config) {
+  return {config.workers == 0 ? processor_count() : config.workers, config.worker_time_limit};
+}
+
+ProcessPool::ProcessPool(EvaluateOne fn, PoolOptions options) : m_fn(std::move(fn)), m_options(options) {
+  if (options.workers < 1 || options.workers > 256)
+    throw std::invalid_argument("worker count " + std::to_string(options.workers) + " outside [1, 256]");
+  if (!(options.time_limit > 0) || !std::isfinite(options.time_limit))
+    throw std::invalid_argument("worker time limit " + core::format_double(options.time_limit) + " s is not > 0");
+  m_workers.resize(static_cast<std::size_t>(options.workers));
   try {
     for (auto& w : m_workers) start(w);
   } catch (...) {

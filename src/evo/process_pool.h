@@ -29,6 +29,7 @@
 #include <string>
 #include <vector>
 
+#include "evo/config.h"
 #include "evo/evaluator.h"
 
 namespace adam::evo {
@@ -41,9 +42,13 @@ struct PoolOptions {
 /// Processors online (at least 1): the worker count when the config says 0.
 int processor_count();
 
+/// The config's workers (0 = processor_count()) and time limit.
+PoolOptions pool_options(const Config& config);
+
 class ProcessPool final : public Evaluator {
  public:
-  /// Starts the workers; throws std::system_error when a process cannot be started.
+  /// Starts the workers; throws std::invalid_argument for options out of range and
+  /// std::system_error when a process cannot be started.
   ProcessPool(EvaluateOne fn, PoolOptions options);
   ~ProcessPool() override;
   ProcessPool(const ProcessPool&) = delete;

@@ -198,6 +198,16 @@ TEST(Evolution, WallSecondsAreTheCallers) {
   EXPECT_EQ(run->log().back().wall_seconds, 1.25);
 }
 
+TEST(Individual, OperatorNamesRoundTrip) {
+  EXPECT_EQ(operator_name(Operator::crossover_mutation), "crossover+mutation");
+  EXPECT_EQ(operator_name(Operator::replaced_invalid), "replaced-invalid");
+  for (int i = 0; i < kOperatorCount; ++i) {
+    const auto op = static_cast<Operator>(i);
+    EXPECT_EQ(operator_from_name(operator_name(op)), op);
+  }
+  EXPECT_FALSE(operator_from_name("cloning").has_value());
+}
+
 TEST(Evaluator, ExceptionsBecomeFailures) {
   FunctionEvaluator eval([](const robot::Robot&) -> Evaluation { throw std::runtime_error("no physics"); });
   const auto out = eval.evaluate({robot::Robot{}});

@@ -235,6 +235,19 @@ TEST(ProcessPool, SignalsInterruptingTheWaitAreHarmless) {
   EXPECT_EQ(pool.lost_workers(), 0);
 }
 
+TEST(ProcessPool, OptionsComeFromTheConfigAndAreChecked) {
+  Config c;
+  c.workers = 0;
+  c.worker_time_limit = 7.5;
+  EXPECT_EQ(pool_options(c).workers, processor_count());
+  EXPECT_EQ(pool_options(c).time_limit, 7.5);
+  c.workers = 3;
+  EXPECT_EQ(pool_options(c).workers, 3);
+  EXPECT_THROW(ProcessPool(exact_fitness, {0, 1.0}), std::invalid_argument);
+  EXPECT_THROW(ProcessPool(exact_fitness, {1, 0.0}), std::invalid_argument);
+  EXPECT_TRUE(no_children_left());
+}
+
 TEST(ProcessPool, AnEvolutionIsIdenticalForOneTwoAndThreeWorkers) {
   const Config c = small_config(10, 4);
   const auto run = [&](Evaluator& e) {
