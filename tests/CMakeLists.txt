@@ -31,4 +31,5 @@ add_dependencies(app_tests adam)
 set(ADAM_TEST_LIBS adam_evo adam_script)
 adam_test(evo_tests evo/config_test.cpp evo/random_robot_test.cpp evo/mutation_test.cpp
   evo/crossover_test.cpp evo/selection_test.cpp evo/offspring_test.cpp evo/evolution_test.cpp
-  evo/process_pool_test.cpp evo/checkpoint_test.cpp evo/script_roundtrip_test.cpp)
+  evo/process_pool_test.cpp evo/checkpoint_test.cpp evo/script_roundtrip_test.cpp
+  evo/placement_test.cpp)

@@ -4,6 +4,7 @@ add_library(adam_evo STATIC
   random_robot.cpp
   mutation.cpp
   crossover.cpp
+  placement.cpp
   selection.cpp
   individual.cpp
   evaluator.cpp

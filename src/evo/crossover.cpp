@@ -3,9 +3,13 @@
 #include <algorithm>
 #include <vector>
 
+#include "evo/placement.h"
+
 namespace adam::evo {
 
-Crossover crossover(const robot::Robot& mother, const robot::Robot& father, core::Rng& rng) {
+namespace {
+
+Crossover graft(const robot::Robot& mother, const robot::Robot& father, core::Rng& rng) {
   Crossover out;
   out.child = mother;
   const int nmother = static_cast<int>(mother.modules.size());
@@ -35,6 +39,18 @@ Crossover crossover(const robot::Robot& mother, const robot::Robot& father, core
     }
   }
   robot::replace_subtree(out.child, out.mother_module, piece);
+  return out;
+}
+
+}  // namespace
+
+Crossover crossover(const robot::Robot& mother, const robot::Robot& father, core::Rng& rng,
+                    const robot::Geometry& geometry) {
+  Crossover out;
+  for (int t = 0; t < kPlacementDraws; ++t) {
+    out = graft(mother, father, rng);
+    if (!limb_intersects(out.child, out.mother_module, geometry)) break;
+  }
   return out;
 }
 

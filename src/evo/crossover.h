@@ -4,6 +4,7 @@
 // checks it.
 
 #include "core/rng.h"
+#include "robot/assemble.h"
 #include "robot/robot.h"
 
 namespace adam::evo {
@@ -18,7 +19,9 @@ struct Crossover {
 /// other module: the child is then the father's subtree alone). The father's subtree is
 /// rooted at a uniformly chosen module that can be attached. It is attached where the
 /// limb was: same parent face and orient, by the face its root used in the father (for
-/// the father's root: the limb's own face when free, else a random free one).
-Crossover crossover(const robot::Robot& mother, const robot::Robot& father, core::Rng& rng);
+/// the father's root: the limb's own face when free, else a random free one). A graft
+/// that would intersect the rest of the child is drawn again (placement.h).
+Crossover crossover(const robot::Robot& mother, const robot::Robot& father, core::Rng& rng,
+                    const robot::Geometry& geometry);
 
 }  // namespace adam::evo

@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "evo/placement.h"
 #include "evo/random_robot.h"
-#include "robot/validate.h"
 
 namespace adam::evo {
 
@@ -23,12 +23,18 @@ double perturb_phase(double phase, double sigma_fraction, core::Rng& rng) {
 
 namespace {
 
-constexpr int kGrowTries = 10;
-
-bool intersects_others(const robot::Robot& robot, int module, const robot::Geometry& geometry) {
-  for (const auto& p : robot::find_intersections(robot, geometry))
-    if (p.module == module || p.other == module) return true;
-  return false;
+// applies `change` (which returns false when it has nothing to change) to module
+// `module`, drawing again while the limb it moves would intersect the rest of the robot
+template <class Change>
+bool redraw_until_clear(robot::Robot& robot, int module, const robot::Geometry& geometry, Change change) {
+  robot::Robot trial;
+  for (int t = 0; t < kPlacementDraws; ++t) {
+    trial = robot;
+    if (!change(trial)) return false;
+    if (!limb_intersects(trial, module, geometry)) break;
+  }
+  robot = std::move(trial);
+  return true;
 }
 
 // a different value in [0, n) than `current`, all equally likely
@@ -45,14 +51,14 @@ void mutate_structure(robot::Robot& robot, core::Rng& rng, const Config& config,
     robot::remove_subtree(robot, limb);
   }
   if (!rng.chance(m.grow_rate)) return;
-  // a face that another module blocks is not free: a new module that would intersect
-  // one is drawn again, a few times; the last draw stands (the child may be invalid)
+  // a face that another module blocks is not free, so a new module that would intersect
+  // one is drawn again
   robot::Robot grown;
-  for (int t = 0; t < kGrowTries; ++t) {
+  for (int t = 0; t < kPlacementDraws; ++t) {
     grown = robot;
     const int added = grow_random_module(grown, rng, config.genes);
     if (added < 0) return;
-    if (!intersects_others(grown, added, config.geometry)) break;
+    if (!limb_intersects(grown, added, config.geometry)) break;
   }
   robot = std::move(grown);
   counts.grown = 1;
@@ -70,25 +76,29 @@ void mutate_modules(robot::Robot& robot, core::Rng& rng, const Config& config, M
       ++counts.kinds;
     }
     if (i == 0) continue;
-    if (rng.chance(m.parent_face_rate)) {
-      const int parent = robot.modules[k].parent;
-      const auto faces = robot::free_faces(robot, parent);
-      if (!faces.empty()) {
-        robot.modules[k].parent_face = faces[rng.below(faces.size())];
-        ++counts.parent_faces;
-      }
-    }
-    if (rng.chance(m.child_face_rate)) {
-      const auto faces = robot::free_faces(robot, i);
-      if (!faces.empty()) {
-        robot.modules[k].child_face = faces[rng.below(faces.size())];
-        ++counts.child_faces;
-      }
-    }
-    if (rng.chance(m.orient_rate)) {
-      robot.modules[k].orient = another(robot.modules[k].orient, robot::kOrientCount, rng);
+    // a new attachment swings the module's whole limb: draws that make it hit the rest
+    // of the robot are made again
+    const auto k_parent = static_cast<std::size_t>(robot.modules[k].parent);
+    if (rng.chance(m.parent_face_rate) &&
+        redraw_until_clear(robot, i, config.geometry, [&](robot::Robot& r) {
+          const auto faces = robot::free_faces(r, static_cast<int>(k_parent));
+          if (faces.empty()) return false;
+          r.modules[k].parent_face = faces[rng.below(faces.size())];
+          return true;
+        }))
+      ++counts.parent_faces;
+    if (rng.chance(m.child_face_rate) && redraw_until_clear(robot, i, config.geometry, [&](robot::Robot& r) {
+          const auto faces = robot::free_faces(r, i);
+          if (faces.empty()) return false;
+          r.modules[k].child_face = faces[rng.below(faces.size())];
+          return true;
+        }))
+      ++counts.child_faces;
+    if (rng.chance(m.orient_rate) && redraw_until_clear(robot, i, config.geometry, [&](robot::Robot& r) {
+          r.modules[k].orient = another(r.modules[k].orient, robot::kOrientCount, rng);
+          return true;
+        }))
       ++counts.orients;
-    }
   }
 }
 

@@ -4,9 +4,10 @@
 // every number. The result may be invalid (modules that intersect, too many modules);
 // the caller checks it.
 //
-// A grown module goes on a free face: one that holds nothing and that no other module
-// blocks. A draw that would intersect another module is made again (up to 10 times);
-// without that, most growths on a robot of ten modules would be invalid.
+// A grown module goes on a free face, one that holds nothing and that no other module
+// blocks, and a new parent face, child face or orient swings a limb to where it fits
+// (placement.h). Without that, most growths and most attachment changes on
+// a robot of ten modules would give invalid children, which are thrown away.
 
 #include "core/rng.h"
 #include "evo/config.h"

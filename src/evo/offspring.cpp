@@ -19,7 +19,7 @@ Child make_child(const std::vector<Individual>& population, const Ranking& ranki
   const bool crossed = cross.chance(config.crossover_rate);
   if (crossed) {
     const Individual& father = population[static_cast<std::size_t>(select_parent(ranking, pick))];
-    child.robot = crossover(mother.robot, father.robot, cross).child;
+    child.robot = crossover(mother.robot, father.robot, cross, config.geometry).child;
     child.parents = {mother.id, father.id};
   } else {
     child.robot = mother.robot;

@@ -33,7 +33,7 @@ TEST(Crossover, TheChildIsTheMotherWithOneLimbFromTheFather) {
   for (int trial = 0; trial < 300; ++trial) {
     const robot::Robot mother = random_robot(rng, c);
     const robot::Robot father = random_robot(rng, c);
-    const Crossover x = crossover(mother, father, rng);
+    const Crossover x = crossover(mother, father, rng, robot::Geometry{});
     const int j = x.mother_module;
     ASSERT_GE(j, 1);
     ASSERT_LT(j, static_cast<int>(mother.modules.size()));
@@ -75,7 +75,7 @@ TEST(Crossover, EveryFatherModuleCanBeTheDonor) {
   const robot::Robot mother = random_robot(rng, c);
   robot::Robot father = random_robot(rng, c);
   std::set<int> donors;
-  for (int trial = 0; trial < 500; ++trial) donors.insert(crossover(mother, father, rng).father_module);
+  for (int trial = 0; trial < 500; ++trial) donors.insert(crossover(mother, father, rng, robot::Geometry{}).father_module);
   EXPECT_EQ(donors.size(), father.modules.size());
 }
 
@@ -86,7 +86,7 @@ TEST(Crossover, ASingleModuleMotherGivesTheFathersSubtree) {
   core::Rng rng(23);
   const robot::Robot father = random_robot(rng, Config{});
   for (int trial = 0; trial < 20; ++trial) {
-    const Crossover x = crossover(mother, father, rng);
+    const Crossover x = crossover(mother, father, rng, robot::Geometry{});
     EXPECT_EQ(x.mother_module, 0);
     EXPECT_TRUE(same_subtree(x.child, robot::extract_subtree(father, x.father_module)));
     EXPECT_EQ(x.child.modules[0].parent, -1);
