@@ -51,6 +51,7 @@ add_subdirectory(src/core)
 add_subdirectory(src/robot)
 add_subdirectory(src/script)
 add_subdirectory(src/sim)
+add_subdirectory(src/evo)
 add_subdirectory(src/app)
 
 if(ADAM_FUZZ)

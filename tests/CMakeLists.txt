@@ -16,7 +16,8 @@ set(ADAM_TEST_LIBS adam_core)
 adam_test(core_tests core/rng_test.cpp core/numbers_test.cpp core/math_test.cpp core/atomic_file_test.cpp)
 
 set(ADAM_TEST_LIBS adam_robot)
-adam_test(robot_tests robot/module_test.cpp robot/assemble_test.cpp robot/validate_test.cpp)
+adam_test(robot_tests robot/module_test.cpp robot/assemble_test.cpp robot/validate_test.cpp
+  robot/tree_edit_test.cpp)
 
 set(ADAM_TEST_LIBS adam_script)
 adam_test(script_tests script/parse_test.cpp script/print_test.cpp script/malformed_test.cpp
@@ -36,3 +37,10 @@ find_package(benchmark REQUIRED)
 add_executable(bench_sim bench/sim_bench.cpp)
 target_link_libraries(bench_sim PRIVATE adam_flags adam_sim adam_script PkgConfig::ODE benchmark::benchmark)
 target_compile_definitions(bench_sim PRIVATE ADAM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# the script library only for the test that saved robots read back
+set(ADAM_TEST_LIBS adam_evo adam_script)
+adam_test(evo_tests evo/config_test.cpp evo/random_robot_test.cpp evo/mutation_test.cpp
+  evo/crossover_test.cpp evo/selection_test.cpp evo/offspring_test.cpp evo/evolution_test.cpp
+  evo/process_pool_test.cpp evo/checkpoint_test.cpp evo/script_roundtrip_test.cpp
+  evo/placement_test.cpp)
