@@ -4,14 +4,24 @@ add_library(adam_app STATIC
   cmd_check.cpp
   cmd_fmt.cpp
   cmd_simulate.cpp
+  cmd_evolve.cpp
+  baselines.cpp
+  interrupt.cpp
+  progress.cpp
+  run_folder.cpp
+  sim_evaluator.cpp
   config.cpp
   trajectory_csv.cpp
   cli.cpp)
 find_package(tomlplusplus REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
-target_link_libraries(adam_app PUBLIC adam_script adam_sim CLI11::CLI11 tomlplusplus::tomlplusplus
+target_link_libraries(adam_app PUBLIC adam_script adam_sim adam_evo CLI11::CLI11 tomlplusplus::tomlplusplus
   nlohmann_json::nlohmann_json)
 target_compile_definitions(adam_app PRIVATE ADAM_VERSION="${PROJECT_VERSION}")
+include(${PROJECT_SOURCE_DIR}/cmake/embed.cmake)
+adam_embed_text(adam_app ${CMAKE_CURRENT_BINARY_DIR}/baselines_embedded.cpp app/baselines.h
+  adam::app::embedded_baselines
+  ${PROJECT_SOURCE_DIR}/examples/caterpillar.adam ${PROJECT_SOURCE_DIR}/examples/quadruped.adam)
 
 add_executable(adam main.cpp)
 target_link_libraries(adam PRIVATE adam_app)

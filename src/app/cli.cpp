@@ -32,6 +32,16 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
   sim_cmd->add_option("--fps", simulate.fps, "Frames per second of recordings")->check(CLI::Range(1.0, 1000.0))
       ->capture_default_str();
 
+  EvolveOptions evolve;
+  auto* evo_cmd = app.add_subcommand("evolve", "Co-evolve robots' bodies and controllers; write a run folder");
+  evo_cmd->add_option("config", evolve.config, "Config file (TOML): seed, [evolution], [simulation]; defaults if none");
+  evo_cmd->add_option("--out", evolve.out, "Run folder (default out/<config name>-<seed>); must be empty or new");
+  auto* resume = evo_cmd->add_option("--resume", evolve.resume, "Continue the run in this folder from its checkpoint");
+  evo_cmd->add_option("--workers", evolve.workers, "Evaluation processes (default: the config's; 0 = one per core)")
+      ->check(CLI::Range(0, 256));
+  evo_cmd->add_flag("-q,--quiet", evolve.quiet, "No progress output");
+  resume->excludes("config")->excludes("--out");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -41,6 +51,7 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
   if (check_cmd->parsed()) return run_check(check, out, err);
   if (fmt_cmd->parsed()) return run_fmt(fmt, out, err);
   if (sim_cmd->parsed()) return run_simulate(simulate, out, err);
+  if (evo_cmd->parsed()) return run_evolve(evolve, out, err);
   return kExitUsage;
 }
 

@@ -33,6 +33,15 @@ struct SimulateOptions {
 };
 int run_simulate(const SimulateOptions& options, std::ostream& out, std::ostream& err);
 
+struct EvolveOptions {
+  std::string config;           ///< TOML config; empty = defaults
+  std::string out;              ///< run folder; empty = out/<config name>-<seed>
+  std::string resume;           ///< folder of a run to continue
+  std::optional<int> workers;   ///< overrides evolution.workers
+  bool quiet = false;
+};
+int run_evolve(const EvolveOptions& options, std::ostream& out, std::ostream& err);
+
 /// Parses argv and runs the chosen command.
 int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& err);
 

@@ -1,19 +1,22 @@
 #pragma once
-// The run configuration file (TOML): `seed` and the [simulation] section. Unknown keys
-// and values out of range are errors naming the key, the value and the allowed range,
-// at the file, line and column where they stand.
+// The run configuration file (TOML): `seed`, the [evolution] section (with its
+// [evolution.mutation] and [evolution.genes] tables) and the [simulation] section.
+// Unknown keys and values out of range are errors naming the key, the value and the
+// allowed range, at the file, line and column where they stand.
 
 #include <cstdint>
 #include <string>
 #include <string_view>
 
 #include "core/result.h"
+#include "evo/config.h"
 #include "sim/settings.h"
 
 namespace adam::app {
 
 struct RunConfig {
   std::uint64_t seed = 1;     ///< of every random draw in a run, in [0, 2^63)
+  evo::Config evolution;      ///< its geometry follows the simulation's cube size and mass
   sim::Settings simulation;
 };
 

@@ -25,6 +25,7 @@ class Result {
   const T* operator->() const { return &*m_value; }
   T* operator->() { return &*m_value; }
   const T& operator*() const { return *m_value; }
+  T& operator*() { return *m_value; }
 
   const Diagnostics& diagnostics() const { return m_diagnostics; }
   void add(Diagnostic d) { m_diagnostics.push_back(std::move(d)); }

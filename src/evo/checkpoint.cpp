@@ -148,6 +148,20 @@ NewBest read_best(ByteReader& in) {
   return b;
 }
 
+void write_failure(ByteWriter& out, const Failure& f) {
+  out.i32(f.iteration);
+  out.u64(f.id);
+  out.str(f.reason);
+}
+
+Failure read_failure(ByteReader& in) {
+  Failure f;
+  f.iteration = in.i32();
+  f.id = in.u64();
+  f.reason = in.str();
+  return f;
+}
+
 // a list: a u32 count, then the items; a count the input cannot hold is malformed
 template <class T, class Read>
 std::vector<T> read_list(ByteReader& in, std::size_t min_item_bytes, Read read) {
@@ -203,6 +217,7 @@ std::string encode_checkpoint(const GaState& s) {
   write_list(payload, s.archive, write_record);
   write_list(payload, s.log, write_row);
   write_list(payload, s.bests, write_best);
+  write_list(payload, s.failures, write_failure);
 
   ByteWriter out;
   out.raw(kMagic);
@@ -251,6 +266,7 @@ core::Result<GaState> decode_checkpoint(std::string_view bytes, const std::strin
   s.archive = read_list<Record>(in, 8, read_record);
   s.log = read_list<LogRow>(in, 8, read_row);
   s.bests = read_list<NewBest>(in, 8, read_best);
+  s.failures = read_list<Failure>(in, 12, read_failure);
   if (!in.ok() || !in.at_end()) return refuse("its contents are malformed");
   const core::Diagnostics config_problems = validate(s.config);
   if (!config_problems.empty()) return refuse("its config is invalid: " + config_problems.front().message);

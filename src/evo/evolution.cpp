@@ -13,7 +13,7 @@ namespace adam::evo {
 bool operator==(const GaState& a, const GaState& b) {
   return a.config == b.config && a.seed == b.seed && a.initialized == b.initialized && a.iteration == b.iteration &&
          a.next_id == b.next_id && a.evaluations == b.evaluations && a.population == b.population &&
-         a.archive == b.archive && a.log == b.log && a.bests == b.bests;
+         a.archive == b.archive && a.log == b.log && a.bests == b.bests && a.failures == b.failures;
 }
 
 namespace {
@@ -79,7 +79,10 @@ const LogRow& Evolution::initialize(Evaluator& evaluator) {
   for (std::size_t i = 0; i < robots.size(); ++i) {
     Individual ind{m_state.next_id++, {}, Operator::random, 0, std::move(robots[i]), results[i].fitness,
                    results[i].failure};
-    if (!ind.failure.empty()) ++counts.failed;
+    if (!ind.failure.empty()) {
+      ++counts.failed;
+      m_state.failures.push_back({0, ind.id, ind.failure});
+    }
     m_state.archive.push_back(record_of(ind));
     m_state.population.push_back(std::move(ind));
   }
@@ -124,7 +127,10 @@ const LogRow& Evolution::step(Evaluator& evaluator) {
     Individual ind{m_state.next_id++, std::move(child.parents), child.op, iteration, std::move(child.robot),
                    results[k].fitness, results[k].failure};
     if (child.replaced_invalid) ++invalid;
-    if (!ind.failure.empty()) ++failed;
+    if (!ind.failure.empty()) {
+      ++failed;
+      m_state.failures.push_back({iteration, ind.id, ind.failure});
+    }
     m_state.archive.push_back(record_of(ind));
     core::Rng rng = stream(m_state.seed, iteration, static_cast<int>(k), Purpose::replacement);
     const int victim = select_replaced(rank_by_fitness(fitness_of(m_state.population)), rng);

@@ -43,6 +43,7 @@ struct GaState {
   std::vector<Record> archive;           ///< ascending id: the members and all their ancestors
   std::vector<LogRow> log;               ///< one row per iteration, from 0
   std::vector<NewBest> bests;            ///< every new best, in the order found
+  std::vector<Failure> failures;         ///< every failed evaluation, in the order made
 };
 
 bool operator==(const GaState& a, const GaState& b);
@@ -76,6 +77,7 @@ class Evolution {
   const std::vector<Individual>& population() const { return m_state.population; }
   const std::vector<LogRow>& log() const { return m_state.log; }
   const std::vector<NewBest>& bests() const { return m_state.bests; }
+  const std::vector<Failure>& failures() const { return m_state.failures; }
 
   /// The population ranked by fitness (order[0] is the best).
   Ranking ranking() const;

@@ -3,6 +3,7 @@
 // caller prints, writes to log.csv and turns into the report.
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "evo/individual.h"
@@ -33,6 +34,14 @@ struct NewBest {
   robot::Robot robot;
 
   bool operator==(const NewBest&) const = default;
+};
+
+/// An evaluation that failed (it scored 0), and why: what the run's log shows of it.
+struct Failure {
+  int iteration = 0;
+  std::uint64_t id = 0;
+  std::string reason;
+  bool operator==(const Failure&) const = default;
 };
 
 /// Robots that differ in tree shape, faces, orients or joint kinds, counting each body

@@ -32,7 +32,7 @@ struct Module {
 };
 
 struct Robot {
-  std::string name = "robot";
+  std::string name = "unnamed";
   std::vector<Module> modules;  ///< (nmodule) depth-first preorder; [0] is the root
 
   bool operator==(const Robot&) const = default;

@@ -22,7 +22,8 @@ double elastic_torque(double rest, double angle, double rate, const Settings& s)
 }
 
 MotorCommand powered_motor(double target, double angle, const Settings& s) {
-  return {s.motor_stiffness / s.motor_damping * (target - angle), s.torque_limit, 0.0};
+  const double v = s.motor_stiffness / s.motor_damping * (target - angle);
+  return {std::clamp(v, -s.speed_limit, s.speed_limit), s.torque_limit, 0.0};
 }
 
 MotorCommand elastic_motor(double rest, double angle, double rate, const Settings& s) {

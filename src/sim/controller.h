@@ -38,6 +38,9 @@ struct MotorCommand {
   double torque = 0.0;      ///< N·m, applied explicitly
 };
 
+/// The powered motor's target velocity is also held within +-speed_limit, as a servo's
+/// top speed: far from its target a hinge turns at that speed instead of snapping there
+/// in one step (and through its stop, which ODE only checks at the start of a step).
 MotorCommand powered_motor(double target, double angle, const Settings& s);
 MotorCommand elastic_motor(double rest, double angle, double rate, const Settings& s);
 

@@ -22,6 +22,8 @@ const std::vector<SettingField>& setting_fields() {
        &Settings::motor_damping, nullptr},
       {"torque_limit", "N*m", "largest torque a powered hinge can give", 0, 100, false, &Settings::torque_limit,
        nullptr},
+      {"speed_limit", "rad/s", "top speed a powered hinge is driven to, as a servo's", 0.1, 1000, false,
+       &Settings::speed_limit, nullptr},
       {"elastic_stiffness", "N*m/rad", "spring constant of elastic hinges", 0, 100, false,
        &Settings::elastic_stiffness, nullptr},
       {"elastic_damping", "N*m*s/rad", "damping of elastic hinges", 0, 10, false, &Settings::elastic_damping,

@@ -19,6 +19,7 @@ struct Settings {
   double motor_stiffness = 5.0;   ///< alpha, N·m/rad, powered hinges, in [0, 100]
   double motor_damping = 0.05;    ///< beta, N·m·s/rad, powered hinges, in [0.001, 10]
   double torque_limit = 1.5;      ///< N·m, powered hinges, in [0, 100]
+  double speed_limit = 20.0;      ///< rad/s, top speed a powered hinge is driven to, in [0.1, 1000]
   double elastic_stiffness = 0.5; ///< k, N·m/rad, elastic hinges, in [0, 100]
   double elastic_damping = 0.005; ///< c, N·m·s/rad, elastic hinges, in [0, 10]
   double cube_size = 0.06;        ///< m, cube edge L, in [0.01, 1]

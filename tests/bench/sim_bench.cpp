@@ -108,10 +108,11 @@ void bare_loop(benchmark::State& state, bool quick) {
       const double tau = t - s.settle;
       for (const auto& h : w.hinges()) {
         const auto& c = h.control;
-        const double angle = c.rest + dJointGetHingeAngle(h.joint);
+        const double angle = dJointGetHingeAngle(h.joint);
         if (c.kind == robot::Kind::powered) {
           const double target = tau < 0 ? c.rest : c.rest + c.amplitude * std::sin(2 * M_PI * c.frequency * tau + c.phase);
-          dJointSetHingeParam(h.joint, dParamVel, s.motor_stiffness / s.motor_damping * (target - angle));
+          const double v = s.motor_stiffness / s.motor_damping * (target - angle);
+          dJointSetHingeParam(h.joint, dParamVel, std::clamp(v, -s.speed_limit, s.speed_limit));
           dJointSetHingeParam(h.joint, dParamFMax, s.torque_limit);
         } else {
           dJointSetHingeParam(h.joint, dParamVel, -s.elastic_stiffness / s.elastic_damping * (angle - c.rest));

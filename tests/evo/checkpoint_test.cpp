@@ -94,9 +94,14 @@ TEST(Checkpoint, OtherFilesAndVersionsAreRefusedByName) {
   std::string bytes = started(small_config(4, 1), 51, eval, 0).checkpoint();
   EXPECT_NE(decode_checkpoint(bytes + "x").diagnostics()[0].message.find("1 unexpected bytes at the end"),
             std::string::npos);
-  bytes[8] = 2;  // version 2
-  EXPECT_EQ(decode_checkpoint(bytes).diagnostics()[0].message,
-            "cannot resume from this checkpoint: version 2 is not supported (this build reads version 1)");
+  const auto next = static_cast<char>(kCheckpointVersion + 1);
+  bytes[8] = next;  // the version field, little-endian
+  const auto refused = decode_checkpoint(bytes);
+  ASSERT_FALSE(refused.ok());
+  EXPECT_EQ(refused.diagnostics()[0].message, "cannot resume from this checkpoint: version " +
+                                                  std::to_string(kCheckpointVersion + 1) +
+                                                  " is not supported (this build reads version " +
+                                                  std::to_string(kCheckpointVersion) + ")");
 }
 
 TEST(Checkpoint, AConsistentlyForgedStateIsStillChecked) {

@@ -178,6 +178,10 @@ TEST(Evolution, FailuresScoreZeroAndAThrowingEvaluatorChangesNothing) {
   EXPECT_EQ(run->population()[1].fitness, 0.0);
   EXPECT_EQ(run->population()[1].failure, "fell over");
   EXPECT_EQ(row.best, 1.0);
+  // the run keeps every failure and its reason, checkpoint included
+  const std::vector<Failure> want = {{0, 0, "fitness nan is not finite"}, {0, 1, "fell over"}};
+  EXPECT_EQ(run->failures(), want);
+  EXPECT_EQ(Evolution::restore(run->checkpoint())->failures(), want);
 
   const std::string before = run->checkpoint();
   eval.fail = true;

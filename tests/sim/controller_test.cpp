@@ -29,10 +29,13 @@ TEST(Controller, PoweredTorqueIsClampedPd) {
 TEST(Controller, MotorFormGivesTheSameTorqueAtTheSameVelocity) {
   // the motor applies d (v - omega); with omega the current rate it equals the PD law
   Settings s;
-  const double target = 0.4, angle = 0.1, rate = 0.7;
+  const double target = 0.15, angle = 0.1, rate = 0.7;  // within the speed limit
   const MotorCommand m = powered_motor(target, angle, s);
   EXPECT_NEAR(s.motor_damping * (m.velocity - rate), powered_torque(target, angle, rate, s), 1e-12);
   EXPECT_EQ(m.max_torque, s.torque_limit);
+  // far from the target the motor asks for no more than the top speed
+  EXPECT_EQ(powered_motor(1.5, -1.5, s).velocity, s.speed_limit);
+  EXPECT_EQ(powered_motor(-1.5, 1.5, s).velocity, -s.speed_limit);
   const MotorCommand e = elastic_motor(0.2, 0.5, -0.3, s);
   EXPECT_NEAR(s.elastic_damping * (e.velocity - (-0.3)), elastic_torque(0.2, 0.5, -0.3, s), 1e-12);
   s.elastic_damping = 0;

@@ -130,6 +130,7 @@ TEST(Episode, HugeGainsStopWithAReasonNotACrash) {
   s.motor_stiffness = 100;
   s.motor_damping = 0.001;
   s.torque_limit = 100;
+  s.speed_limit = 1000;
   s.dt = 0.02;
   const auto r = simulate(example("snake"), s);
   EXPECT_NE(r.stop, Stop::completed);

@@ -98,8 +98,9 @@ World::World(const robot::Robot& robot, const robot::Assembly& assembly, const S
   }
 
   // 2. a hinge per powered or elastic module. Body 1 is B's side, so ODE's angle grows
-  //    as B turns about +y relative to A; it reads 0 now, at theta0, hence the stops
-  //    and hinge_angle() are shifted by theta0.
+  //    as B turns about +y relative to A. The offset makes it read theta itself (0 =
+  //    straight): the stops sit at +-90 degrees, far from where the reading wraps at
+  //    +-180. (With both bodies' frames aligned, ODE reads minus the offset given.)
   for (const auto& h : plan.hinges) {
     const robot::Module& m = robot.modules[static_cast<std::size_t>(h.module)];
     const Pose& frame = assembly.modules[static_cast<std::size_t>(h.module)];
@@ -108,9 +109,9 @@ World::World(const robot::Robot& robot, const robot::Assembly& assembly, const S
     dJointID j = dJointCreateHinge(m_world, nullptr);
     dJointAttach(j, body(h.body_b), body(h.body_a));
     dJointSetHingeAnchor(j, frame.position.x(), frame.position.y(), frame.position.z());
-    dJointSetHingeAxis(j, axis.x(), axis.y(), axis.z());
-    dJointSetHingeParam(j, dParamLoStop, -core::kPi / 2 - rest);
-    dJointSetHingeParam(j, dParamHiStop, core::kPi / 2 - rest);
+    dJointSetHingeAxisOffset(j, axis.x(), axis.y(), axis.z(), -rest);
+    dJointSetHingeParam(j, dParamLoStop, -core::kPi / 2);
+    dJointSetHingeParam(j, dParamHiStop, core::kPi / 2);
     // the motor row is the controller's damper: its force is (velocity - rate) / CFM
     const double damping = m.kind == robot::Kind::powered ? settings.motor_damping : settings.elastic_damping;
     if (damping > 0) dJointSetHingeParam(j, dParamCFM, 1.0 / damping);
@@ -129,20 +130,27 @@ World::~World() {
   dWorldDestroy(m_world);  // destroys bodies and joints
 }
 
-double World::hinge_angle(int j) const {
-  const Hinge& h = m_hinges[static_cast<std::size_t>(j)];
-  return h.control.rest + dJointGetHingeAngle(h.joint);
-}
+double World::hinge_angle(int j) const { return dJointGetHingeAngle(m_hinges[static_cast<std::size_t>(j)].joint); }
 double World::hinge_rate(int j) const { return dJointGetHingeAngleRate(m_hinges[static_cast<std::size_t>(j)].joint); }
 
 void World::step_controlled(double t) {
   const double tau = t - m_settings.settle;
   for (const Hinge& h : m_hinges) {
-    const double angle = h.control.rest + dJointGetHingeAngle(h.joint);
+    const double angle = dJointGetHingeAngle(h.joint);
     const double rate = dJointGetHingeAngleRate(h.joint);
-    const MotorCommand c = h.control.kind == robot::Kind::powered
-                               ? powered_motor(target_angle(h.control, tau), angle, m_settings)
-                               : elastic_motor(h.control.rest, angle, rate, m_settings);
+    const bool powered = h.control.kind == robot::Kind::powered;
+    const double target = powered ? target_angle(h.control, tau) : h.control.rest;
+    // ODE drives a motor that sits on a stop with its full force limit, whatever the
+    // law asks; there the law is applied as a plain torque and the motor is off
+    const bool at_stop = angle <= -core::kPi / 2 || angle >= core::kPi / 2;
+    if (at_stop) {
+      dJointSetHingeParam(h.joint, dParamFMax, 0);
+      dJointAddHingeTorque(h.joint, powered ? powered_torque(target, angle, rate, m_settings)
+                                            : elastic_torque(target, angle, rate, m_settings));
+      continue;
+    }
+    const MotorCommand c = powered ? powered_motor(target, angle, m_settings)
+                                   : elastic_motor(target, angle, rate, m_settings);
     dJointSetHingeParam(h.joint, dParamVel, c.velocity);
     dJointSetHingeParam(h.joint, dParamFMax, c.max_torque);
     if (c.torque != 0) dJointAddHingeTorque(h.joint, c.torque);

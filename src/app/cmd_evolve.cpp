@@ -1,0 +1,168 @@
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <optional>
+#include <ostream>
+
+#include "app/baselines.h"
+#include "app/commands.h"
+#include "app/config.h"
+#include "app/files.h"
+#include "app/interrupt.h"
+#include "app/progress.h"
+#include "app/run_folder.h"
+#include "app/sim_evaluator.h"
+#include "core/numbers.h"
+#include "evo/process_pool.h"
+
+namespace adam::app {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// a new run's folder and config, or the run in --resume's folder
+struct Setup {
+  std::string dir;
+  RunConfig config;
+  std::string config_name;
+  std::optional<evo::Evolution> run;  ///< restored state; empty for a new run
+  RunContext context;
+  bool fresh = true;                  ///< no baselines measured yet
+};
+
+int fail(std::ostream& err, const core::Diagnostics& d) {
+  err << core::format_all(d);
+  return kExitInvalid;
+}
+
+core::Result<Setup> new_run(const EvolveOptions& o) {
+  Setup s;
+  auto config = load_config(o.config);
+  if (!config) return config.diagnostics();
+  s.config = *config;
+  s.config_name = o.config.empty() ? "default" : fs::path(o.config).stem().string();
+  s.dir = o.out.empty() ? "out/" + s.config_name + "-" + std::to_string(s.config.seed) : o.out;
+  if (o.workers) s.config.evolution.workers = *o.workers;
+  if (auto d = evo::validate(s.config.evolution); !d.empty()) return d;
+  if (auto c = create_run_folder(s.dir); !c) return c.diagnostics();
+  if (auto w = write_text_file(s.dir + "/" + kConfigFile, write_config(s.config)); !w) return w.diagnostics();
+  s.context.clock.started = utc_now();
+  return s;
+}
+
+core::Result<Setup> resumed_run(const EvolveOptions& o) {
+  Setup s;
+  s.dir = o.resume;
+  auto config = load_config(s.dir + "/" + kConfigFile);
+  if (!config) return config.diagnostics();
+  s.config = *config;
+  const auto json = read_text_file(s.dir + "/run.json");
+  s.config_name = fs::path(s.dir).filename().string();
+  const std::string checkpoint_path = s.dir + "/" + kCheckpointFile;
+  if (fs::exists(checkpoint_path) && json) {
+    const auto bytes = read_text_file(checkpoint_path);
+    if (!bytes) return bytes.diagnostics();
+    auto run = evo::Evolution::restore(*bytes, checkpoint_path);
+    if (!run) return run.diagnostics();
+    auto context = read_context(*json, s.dir + "/run.json");
+    if (!context) return context.diagnostics();
+    s.run.emplace(std::move(run).value());
+    s.context = *context;
+    s.config_name = s.context.config_name;
+    ++s.context.clock.sessions;
+    s.fresh = false;
+  } else {
+    s.context.clock.started = utc_now();  // stopped before its first checkpoint: start over
+  }
+  if (o.workers) s.config.evolution.workers = *o.workers;
+  return s;
+}
+
+}  // namespace
+
+int run_evolve(const EvolveOptions& options, std::ostream& out, std::ostream& err) {
+  auto setup = options.resume.empty() ? new_run(options) : resumed_run(options);
+  if (!setup) return fail(err, setup.diagnostics());
+  Setup& s = *setup;
+  s.context.config_name = s.config_name;
+  s.context.seconds = s.config.simulation.seconds;
+  Progress progress(err, ::isatty(STDERR_FILENO) != 0, options.quiet);
+
+  // 1. workers first: fork() before anything starts threads
+  const evo::PoolOptions pool_options = evo::pool_options(s.config.evolution);
+  evo::ProcessPool pool(sim_evaluator(s.config.simulation), pool_options);
+  s.context.clock.workers = pool.workers();
+  InterruptGuard interrupt;
+  const auto session_start = Clock::now();
+  std::int64_t session_evaluations = 0;
+
+  // 2. the baselines, under the run's settings
+  if (s.fresh) {
+    auto baselines = load_baselines(s.config.evolution.geometry);
+    if (!baselines) return fail(err, baselines.diagnostics());
+    std::vector<robot::Robot> robots;
+    for (const auto& b : *baselines) robots.push_back(b.robot);
+    const auto results = pool.evaluate(robots);
+    for (std::size_t i = 0; i < results.size(); ++i)
+      s.context.baselines.push_back({(*baselines)[i].name, results[i].fitness, results[i].failure});
+  }
+  std::string baseline_text;
+  for (const auto& b : s.context.baselines)
+    baseline_text += (baseline_text.empty() ? "" : ", ") + b.name + " " + core::format_fixed(b.fitness, 3) + " m";
+
+  if (!s.run) {
+    auto created = evo::Evolution::create(s.config.evolution, s.config.seed);
+    if (!created) return fail(err, created.diagnostics());
+    s.run.emplace(std::move(created).value());
+  }
+  evo::Evolution& run = *s.run;
+  progress.say((s.fresh ? "evolving into " : "resuming ") + s.dir + " (" + std::to_string(pool.workers()) +
+               " workers; baselines: " + baseline_text + ")");
+
+  // 3. the loop: save after every iteration, stop cleanly when asked
+  const double wall_before = run.log().empty() ? 0.0 : run.log().back().wall_seconds;
+  const auto save = [&](bool final) {
+    const double session = std::chrono::duration<double>(Clock::now() - session_start).count();
+    s.context.clock.wall_seconds = wall_before + session;
+    s.context.clock.session_evaluations_per_second = session > 0 ? static_cast<double>(session_evaluations) / session : 0.0;
+    s.context.clock.ended = final ? utc_now() : "";
+    return save_run(s.dir, run, s.context, final);
+  };
+  while (!run.finished()) {
+    const std::int64_t before = run.state().evaluations;
+    if (!run.initialized()) run.initialize(pool);
+    else run.step(pool);
+    session_evaluations += run.state().evaluations - before;
+    const double session = std::chrono::duration<double>(Clock::now() - session_start).count();
+    run.set_wall_seconds(wall_before + session);
+    if (auto saved = save(false); !saved) {
+      progress.finish();
+      err << core::format_all(saved.diagnostics())
+          << "adam: the run stopped; the last checkpoint in " << s.dir << " is intact\n";
+      return kExitInvalid;
+    }
+    const double rate = session > 0 ? static_cast<double>(session_evaluations) / session : 0.0;
+    const int left = run.config().iterations - run.iteration();
+    const double per_iteration = rate > 0 ? run.config().population / rate : 0.0;
+    progress.update(run.iteration(), run.config().iterations, run.best().fitness, rate, left * per_iteration);
+    if (InterruptGuard::interrupted()) {
+      progress.finish();
+      err << "adam: interrupted after iteration " << run.iteration() << "; the checkpoint is saved. Resume with:\n"
+          << "  adam evolve --resume " << s.dir << "\n";
+      return 128 + InterruptGuard::signal_number();
+    }
+  }
+  if (auto saved = save(true); !saved) return fail(err, saved.diagnostics());
+  progress.finish();
+  const auto& best = run.best();
+  out << "best robot: id " << best.id << ", " << core::format_fixed(best.fitness, 3) << " m in "
+      << core::format_double(s.config.simulation.seconds) << " s (baselines: " << baseline_text << ")\n"
+      << "run folder: " << s.dir << "\n";
+  return kExitOk;
+}
+
+}  // namespace adam::app
