@@ -41,6 +41,8 @@ find_package(CLI11 REQUIRED)
 add_subdirectory(src/core)
 add_subdirectory(src/robot)
 add_subdirectory(src/script)
+add_subdirectory(src/render)
+add_subdirectory(src/video)
 add_subdirectory(src/app)
 
 if(ADAM_BUILD_TESTS)

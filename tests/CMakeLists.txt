@@ -22,6 +22,15 @@ set(ADAM_TEST_LIBS adam_script)
 adam_test(script_tests script/parse_test.cpp script/print_test.cpp script/malformed_test.cpp
   script/roundtrip_test.cpp)
 
-set(ADAM_TEST_LIBS adam_app)
-adam_test(app_tests app/cli_test.cpp app/examples_test.cpp layering_test.cpp)
+set(ADAM_TEST_LIBS adam_render)
+adam_test(render_tests render/render_test.cpp render/errors_test.cpp render/camera_test.cpp render/meshes_test.cpp)
+
+# the video tests read movies back with OpenCV and ffprobe
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc videoio)
+set(ADAM_TEST_LIBS adam_video ${OpenCV_LIBS})
+adam_test(video_tests video/png_test.cpp video/video_writer_test.cpp video/caption_test.cpp)
+
+set(ADAM_TEST_LIBS adam_app ${OpenCV_LIBS})
+adam_test(app_tests app/cli_test.cpp app/examples_test.cpp layering_test.cpp app/scene_test.cpp app/movie_test.cpp
+  app/render_command_test.cpp)
 add_dependencies(app_tests adam)

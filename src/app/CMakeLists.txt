@@ -3,8 +3,15 @@ add_library(adam_app STATIC
   files.cpp
   cmd_check.cpp
   cmd_fmt.cpp
+  cmd_render.cpp
+  cli_options.cpp
+  image_size.cpp
+  movie.cpp
+  scene.cpp
+  shader_files.cpp
+  still.cpp
   cli.cpp)
-target_link_libraries(adam_app PUBLIC adam_script CLI11::CLI11)
+target_link_libraries(adam_app PUBLIC adam_script adam_render adam_video CLI11::CLI11)
 target_compile_definitions(adam_app PRIVATE ADAM_VERSION="${PROJECT_VERSION}")
 
 add_executable(adam main.cpp)

@@ -1,6 +1,7 @@
 #include <CLI/CLI.hpp>
 #include <ostream>
 
+#include "app/cli_options.h"
 #include "app/commands.h"
 
 namespace adam::app {
@@ -22,6 +23,10 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
   auto* in_place = fmt_cmd->add_flag("-i,--in-place", fmt.in_place, "Rewrite the file instead of printing it");
   fmt_cmd->add_flag("--check", fmt.check, "Only check: exit 1 if the file is not in canonical form")->excludes(in_place);
 
+  RenderOptions render;
+  auto* render_cmd = app.add_subcommand("render", "Draw a robot at rest into a PNG picture");
+  add_render_options(*render_cmd, render);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -30,6 +35,7 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
   }
   if (check_cmd->parsed()) return run_check(check, out, err);
   if (fmt_cmd->parsed()) return run_fmt(fmt, out, err);
+  if (render_cmd->parsed()) return run_render(render, out, err);
   return kExitUsage;
 }
 

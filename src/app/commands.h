@@ -22,6 +22,15 @@ struct FmtOptions {
 };
 int run_fmt(const FmtOptions& options, std::ostream& out, std::ostream& err);
 
+struct RenderOptions {
+  std::string file;
+  std::string png;               ///< output picture
+  std::string size = "640x480";  ///< WxH
+  std::string camera = "chase";  ///< chase, top or fixed
+  std::string shaders;           ///< shader directory; empty: the built-in shaders
+};
+int run_render(const RenderOptions& options, std::ostream& out, std::ostream& err);
+
 /// Parses argv and runs the chosen command.
 int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& err);
 

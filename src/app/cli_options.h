@@ -1,0 +1,20 @@
+#pragma once
+// Command-line options shared by the commands that draw pictures.
+
+#include <CLI/CLI.hpp>
+#include <string>
+
+#include "app/commands.h"
+
+namespace adam::app {
+
+/// Accepts "WxH" sizes such as 640x480.
+CLI::Validator image_size_validator();
+
+/// Accepts the camera names chase, top and fixed.
+CLI::Validator camera_validator();
+
+/// The options of `adam render` on `command`, stored into `options`.
+void add_render_options(CLI::App& command, RenderOptions& options);
+
+}  // namespace adam::app

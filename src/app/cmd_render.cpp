@@ -1,0 +1,63 @@
+#include <ostream>
+
+#include "app/commands.h"
+#include "app/files.h"
+#include "app/image_size.h"
+#include "app/shader_files.h"
+#include "app/still.h"
+#include "core/atomic_file.h"
+#include "script/script.h"
+#include "video/png.h"
+
+namespace adam::app {
+
+int run_render(const RenderOptions& options, std::ostream& out, std::ostream& err) {
+  const auto size = parse_image_size(options.size);
+  const auto mode = render::camera_mode_from_name(options.camera);
+  if (!size || !mode) {
+    err << "adam render: bad --size or --camera\n";
+    return kExitUsage;
+  }
+  const auto text = read_text_file(options.file);
+  if (!text) {
+    err << core::format_all(text.diagnostics());
+    return kExitInvalid;
+  }
+  const auto loaded = script::load(*text, options.file);
+  if (!loaded) {
+    err << core::format_all(loaded.diagnostics());
+    return kExitInvalid;
+  }
+  const auto shaders = load_shaders(options.shaders);
+  if (!shaders) {
+    err << core::format_all(shaders.diagnostics());
+    return kExitInvalid;
+  }
+  render::RendererDef def;
+  def.width = size->width;
+  def.height = size->height;
+  auto renderer = render::Renderer::create(def, *shaders);
+  if (!renderer) {
+    err << core::format_all(renderer.diagnostics());
+    return kExitInvalid;
+  }
+  const auto image = render_still(renderer.value(), loaded->robot, *mode);
+  if (!image) {
+    err << core::format_all(image.diagnostics());
+    return kExitInvalid;
+  }
+  const auto png = video::encode_png(*image);
+  if (!png) {
+    err << core::format_all(png.diagnostics());
+    return kExitInvalid;
+  }
+  if (const std::string failure = core::write_file_atomic(options.png, *png); !failure.empty()) {
+    err << options.png << ": error: cannot write the picture (" << failure << ")\n";
+    return kExitInvalid;
+  }
+  out << options.png << ": " << format_image_size(*size) << " picture of robot '" << loaded->robot.name << "' ("
+      << options.camera << " camera)\n";
+  return kExitOk;
+}
+
+}  // namespace adam::app

@@ -1,0 +1,180 @@
+#include "video/video_writer.h"
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <opencv2/imgproc.hpp>
+#include <opencv2/videoio.hpp>
+
+namespace adam::video {
+
+namespace {
+
+core::Diagnostic error(const std::string& path, const std::string& message) {
+  return core::error_at(path, 0, 0, message);
+}
+
+std::string extension_of(const std::string& path) {
+  const auto slash = path.find_last_of('/');
+  const auto dot = path.find_last_of('.');
+  if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return "";
+  return path.substr(dot);
+}
+
+std::string with_extension(const std::string& path, const std::string& extension) {
+  const std::string old = extension_of(path);
+  return path.substr(0, path.size() - old.size()) + extension;
+}
+
+// "dir/.name.tmp-PID-N.ext": hidden, unique within the process, same directory (so the
+// final rename is atomic) and the extension that tells FFmpeg the container
+std::string temp_name(const std::string& path, const std::string& extension) {
+  static std::atomic<int> counter{0};
+  const auto slash = path.find_last_of('/');
+  const std::string dir = slash == std::string::npos ? "" : path.substr(0, slash + 1);
+  const std::string base = slash == std::string::npos ? path : path.substr(slash + 1);
+  return dir + "." + base + ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(counter++) + extension;
+}
+
+int fourcc_of(const Codec& codec) {
+  const std::string& c = codec.fourcc;
+  return cv::VideoWriter::fourcc(c[0], c[1], c[2], c[3]);
+}
+
+}  // namespace
+
+Codec h264() { return {"H.264", "avc1", ".mp4"}; }
+Codec vp9() { return {"VP9", "VP90", ".webm"}; }
+
+std::string check_video_def(const VideoDef& def) {
+  const std::string size = std::to_string(def.width) + "x" + std::to_string(def.height);
+  if (def.width < 16 || def.height < 16 || def.width > 8192 || def.height > 8192)
+    return "video size " + size + " outside [16, 8192] per side";
+  if (def.width % 2 != 0 || def.height % 2 != 0)
+    return "video size " + size + " has an odd side; width and height must be even (H.264 and VP9 need it)";
+  if (!(def.fps > 0.0 && def.fps <= 240.0)) return "frame rate " + std::to_string(def.fps) + " outside (0, 240]";
+  if (def.codecs.empty()) return "no codec to try";
+  for (const auto& c : def.codecs)
+    if (c.fourcc.size() != 4) return "codec " + c.name + " has fourcc '" + c.fourcc + "', not four characters";
+  return "";
+}
+
+struct VideoWriter::Impl {
+  VideoDef def;
+  Codec codec;
+  std::string path;
+  std::string temp;
+  cv::VideoWriter writer;
+  cv::Mat bgr;
+  int frames = 0;
+  bool finished = false;
+  core::Diagnostics notes;
+
+  ~Impl() {
+    if (!finished) {
+      writer.release();
+      ::unlink(temp.c_str());
+    }
+  }
+};
+
+core::Result<VideoWriter> VideoWriter::open(const std::string& path, const VideoDef& def) {
+  if (const std::string bad = check_video_def(def); !bad.empty()) return error(path, bad);
+
+  // the codec that matches the target's extension goes first
+  std::vector<Codec> order;
+  const std::string extension = extension_of(path);
+  for (const auto& c : def.codecs)
+    if (c.extension == extension) order.push_back(c);
+  if (order.empty()) {
+    std::string known;
+    for (const auto& c : def.codecs) known += (known.empty() ? "" : ", ") + c.extension;
+    return error(path, "cannot write a movie with extension '" + extension + "' (use " + known + ")");
+  }
+  for (const auto& c : def.codecs)
+    if (c.extension != extension) order.push_back(c);
+
+  auto impl = std::make_unique<Impl>();
+  impl->def = def;
+  core::Diagnostics failures;
+  for (const auto& codec : order) {
+    const std::string target = with_extension(path, codec.extension);
+    const std::string temp = temp_name(path, codec.extension);
+    // creating the file ourselves first gives a precise reason when the place is not writable
+    const int fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
+    if (fd < 0) return error(target, std::string("cannot create the movie: ") + std::strerror(errno));
+    ::close(fd);
+    if (impl->writer.open(temp, cv::CAP_FFMPEG, fourcc_of(codec), def.fps, cv::Size(def.width, def.height), true) &&
+        impl->writer.isOpened()) {
+      impl->codec = codec;
+      impl->path = target;
+      impl->temp = temp;
+      break;
+    }
+    ::unlink(temp.c_str());
+    failures.push_back({core::Severity::warning, target, 0, 0,
+                        "the " + codec.name + " encoder (fourcc " + codec.fourcc + ", " + codec.extension +
+                            ") cannot be opened through OpenCV/FFmpeg"});
+  }
+  if (impl->path.empty()) {
+    failures.push_back(error(path, "no video encoder could be opened; the movie was not written"));
+    return failures;
+  }
+  for (auto& f : failures) {
+    f.message += "; writing " + impl->codec.name + " to " + impl->path + " instead";
+    impl->notes.push_back(f);
+  }
+  return VideoWriter(std::move(impl));
+}
+
+VideoWriter::VideoWriter(std::unique_ptr<Impl> impl) : m_impl(std::move(impl)) {}
+VideoWriter::VideoWriter(VideoWriter&&) noexcept = default;
+VideoWriter& VideoWriter::operator=(VideoWriter&&) noexcept = default;
+VideoWriter::~VideoWriter() = default;
+
+core::Result<bool> VideoWriter::write(const core::Image& frame) {
+  Impl& v = *m_impl;
+  if (v.finished) return error(v.path, "the movie is already finished");
+  if (frame.width != v.def.width || frame.height != v.def.height ||
+      frame.rgb.size() != static_cast<std::size_t>(frame.width) * static_cast<std::size_t>(frame.height) * 3)
+    return error(v.path, "frame of " + std::to_string(frame.width) + "x" + std::to_string(frame.height) +
+                             " in a movie of " + std::to_string(v.def.width) + "x" + std::to_string(v.def.height));
+  const cv::Mat rgb(frame.height, frame.width, CV_8UC3, const_cast<std::uint8_t*>(frame.rgb.data()));
+  cv::cvtColor(rgb, v.bgr, cv::COLOR_RGB2BGR);
+  v.writer.write(v.bgr);
+  ++v.frames;
+  return true;
+}
+
+core::Result<std::string> VideoWriter::finish() {
+  Impl& v = *m_impl;
+  if (v.finished) return v.path;
+  if (v.frames == 0) return error(v.path, "a movie needs at least one frame");
+  v.writer.release();
+  struct stat st {};
+  if (::stat(v.temp.c_str(), &st) != 0 || st.st_size == 0) {
+    ::unlink(v.temp.c_str());
+    v.finished = true;
+    return error(v.path, "the encoder wrote nothing; the movie was not written");
+  }
+  if (::rename(v.temp.c_str(), v.path.c_str()) != 0) {
+    const std::string reason = std::strerror(errno);
+    ::unlink(v.temp.c_str());
+    v.finished = true;
+    return error(v.path, "cannot rename the finished movie into place: " + reason);
+  }
+  v.finished = true;
+  return v.path;
+}
+
+const std::string& VideoWriter::path() const { return m_impl->path; }
+const Codec& VideoWriter::codec() const { return m_impl->codec; }
+int VideoWriter::frames() const { return m_impl->frames; }
+const core::Diagnostics& VideoWriter::notes() const { return m_impl->notes; }
+
+}  // namespace adam::video

@@ -1,0 +1,63 @@
+#pragma once
+// Movies from RGB frames, through OpenCV's FFmpeg backend: H.264 in .mp4, which every
+// browser plays, or VP9 in .webm when H.264 cannot be opened. The file is written under
+// a temporary name next to the target and renamed only by finish(), so a failed or
+// abandoned movie leaves no partial file behind.
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/image.h"
+#include "core/result.h"
+
+namespace adam::video {
+
+struct Codec {
+  std::string name;       ///< for messages: "H.264"
+  std::string fourcc;     ///< OpenCV's four-character code: "avc1"
+  std::string extension;  ///< container: ".mp4"
+};
+
+Codec h264();  ///< avc1 in .mp4 (not mp4v: browsers do not play MPEG-4 Part 2)
+Codec vp9();   ///< VP90 in .webm
+
+struct VideoDef {
+  int width = 640;     ///< px, even, in [16, 8192]
+  int height = 480;    ///< px, even, in [16, 8192]
+  double fps = 30.0;   ///< frames per second, in (0, 240]
+  /// Tried in order, except that one whose extension the target has goes first.
+  std::vector<Codec> codecs = {h264(), vp9()};
+};
+
+/// An empty string if `def`'s size and rate are acceptable, else why not.
+std::string check_video_def(const VideoDef& def);
+
+class VideoWriter {
+ public:
+  /// Starts a movie that finish() turns into `path`, or into `path` with the extension of
+  /// a fallback codec (the notes then say so).
+  static core::Result<VideoWriter> open(const std::string& path, const VideoDef& def = {});
+
+  VideoWriter(VideoWriter&&) noexcept;
+  VideoWriter& operator=(VideoWriter&&) noexcept;
+  ~VideoWriter();  ///< an unfinished movie is deleted
+
+  /// Appends a frame; it must have the movie's size.
+  core::Result<bool> write(const core::Image& frame);
+
+  /// Closes the movie and gives it its final name; returns that name.
+  core::Result<std::string> finish();
+
+  const std::string& path() const;    ///< the name finish() gives the movie
+  const Codec& codec() const;
+  int frames() const;                  ///< written so far
+  const core::Diagnostics& notes() const;  ///< warnings, e.g. that a fallback codec is used
+
+ private:
+  struct Impl;
+  explicit VideoWriter(std::unique_ptr<Impl> impl);
+  std::unique_ptr<Impl> m_impl;
+};
+
+}  // namespace adam::video
