@@ -3,6 +3,7 @@ project(adam VERSION 0.1.0 LANGUAGES CXX)
 
 # [options]
 option(ADAM_BUILD_TESTS "Build the test suite" ON)
+option(ADAM_BUILD_BENCH "Build the benchmarks (bench/)" ON)
 option(ADAM_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 option(ADAM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
@@ -48,4 +49,7 @@ add_subdirectory(src/app)
 if(ADAM_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(ADAM_BUILD_BENCH)
+  add_subdirectory(bench)
 endif()

@@ -17,7 +17,7 @@ struct RendererDef {
   int width = 640;              ///< px, in [16, 4096]
   int height = 480;             ///< px, in [16, 4096]
   int samples = 4;              ///< multisampling per pixel: 1 (off), 2, 4 or 8
-  int shadow_map_size = 1024;   ///< texels per side, in [256, 4096]
+  int shadow_map_size = 512;    ///< texels per side, in [256, 4096]; it spans only the robot
 };
 
 class Renderer {

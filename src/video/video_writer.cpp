@@ -6,6 +6,10 @@
 
 #include <atomic>
 #include <cerrno>
+#include <condition_variable>
+#include <deque>
+#include <mutex>
+#include <thread>
 #include <cstdio>
 #include <cstring>
 #include <opencv2/imgproc.hpp>
@@ -69,17 +73,62 @@ struct VideoWriter::Impl {
   Codec codec;
   std::string path;
   std::string temp;
-  cv::VideoWriter writer;
-  cv::Mat bgr;
+  cv::VideoWriter writer;  // touched only by the encoding thread once it runs
   int frames = 0;
   bool finished = false;
   core::Diagnostics notes;
 
-  ~Impl() {
-    if (!finished) {
-      writer.release();
-      ::unlink(temp.c_str());
+  // frames handed to the encoding thread
+  static constexpr std::size_t kQueued = 3;
+  std::mutex mutex;
+  std::condition_variable changed;
+  std::deque<core::Image> queue;
+  bool closing = false;
+  std::string failure;  // set by the encoding thread
+  std::thread encoder;
+
+  void start() { encoder = std::thread([this] { encode_all(); }); }
+
+  void encode_all() {
+    cv::Mat bgr;
+    for (;;) {
+      core::Image frame;
+      {
+        std::unique_lock lock(mutex);
+        changed.wait(lock, [&] { return !queue.empty() || closing; });
+        if (queue.empty()) return;
+        frame = std::move(queue.front());
+        queue.pop_front();
+      }
+      changed.notify_all();
+      try {
+        const cv::Mat rgb(frame.height, frame.width, CV_8UC3, frame.rgb.data());
+        cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
+        writer.write(bgr);
+      } catch (const cv::Exception& e) {
+        std::lock_guard lock(mutex);
+        if (failure.empty()) failure = std::string("the encoder failed: ") + e.what();
+      }
     }
+  }
+
+  // waits for the queue to drain and the thread to end; the encoder's error, if any
+  std::string stop() {
+    if (encoder.joinable()) {
+      {
+        std::lock_guard lock(mutex);
+        closing = true;
+      }
+      changed.notify_all();
+      encoder.join();
+    }
+    writer.release();
+    return failure;
+  }
+
+  ~Impl() {
+    stop();
+    if (!finished) ::unlink(temp.c_str());
   }
 };
 
@@ -129,6 +178,7 @@ core::Result<VideoWriter> VideoWriter::open(const std::string& path, const Video
     f.message += "; writing " + impl->codec.name + " to " + impl->path + " instead";
     impl->notes.push_back(f);
   }
+  impl->start();
   return VideoWriter(std::move(impl));
 }
 
@@ -137,16 +187,20 @@ VideoWriter::VideoWriter(VideoWriter&&) noexcept = default;
 VideoWriter& VideoWriter::operator=(VideoWriter&&) noexcept = default;
 VideoWriter::~VideoWriter() = default;
 
-core::Result<bool> VideoWriter::write(const core::Image& frame) {
+core::Result<bool> VideoWriter::write(core::Image frame) {
   Impl& v = *m_impl;
   if (v.finished) return error(v.path, "the movie is already finished");
   if (frame.width != v.def.width || frame.height != v.def.height ||
       frame.rgb.size() != static_cast<std::size_t>(frame.width) * static_cast<std::size_t>(frame.height) * 3)
     return error(v.path, "frame of " + std::to_string(frame.width) + "x" + std::to_string(frame.height) +
                              " in a movie of " + std::to_string(v.def.width) + "x" + std::to_string(v.def.height));
-  const cv::Mat rgb(frame.height, frame.width, CV_8UC3, const_cast<std::uint8_t*>(frame.rgb.data()));
-  cv::cvtColor(rgb, v.bgr, cv::COLOR_RGB2BGR);
-  v.writer.write(v.bgr);
+  {
+    std::unique_lock lock(v.mutex);
+    v.changed.wait(lock, [&] { return v.queue.size() < Impl::kQueued || !v.failure.empty(); });
+    if (!v.failure.empty()) return error(v.path, v.failure);
+    v.queue.push_back(std::move(frame));
+  }
+  v.changed.notify_all();
   ++v.frames;
   return true;
 }
@@ -155,7 +209,11 @@ core::Result<std::string> VideoWriter::finish() {
   Impl& v = *m_impl;
   if (v.finished) return v.path;
   if (v.frames == 0) return error(v.path, "a movie needs at least one frame");
-  v.writer.release();
+  if (const std::string failure = v.stop(); !failure.empty()) {
+    ::unlink(v.temp.c_str());
+    v.finished = true;
+    return error(v.path, failure + "; the movie was not written");
+  }
   struct stat st {};
   if (::stat(v.temp.c_str(), &st) != 0 || st.st_size == 0) {
     ::unlink(v.temp.c_str());

@@ -3,6 +3,9 @@
 // browser plays, or VP9 in .webm when H.264 cannot be opened. The file is written under
 // a temporary name next to the target and renamed only by finish(), so a failed or
 // abandoned movie leaves no partial file behind.
+// NOTE: frames are encoded on a thread of the writer's own, so that the caller can draw
+// the next frame meanwhile; write() blocks only while a few frames are waiting. A
+// VideoWriter itself is used from one thread.
 
 #include <memory>
 #include <string>
@@ -43,8 +46,9 @@ class VideoWriter {
   VideoWriter& operator=(VideoWriter&&) noexcept;
   ~VideoWriter();  ///< an unfinished movie is deleted
 
-  /// Appends a frame; it must have the movie's size.
-  core::Result<bool> write(const core::Image& frame);
+  /// Appends a frame; it must have the movie's size. An encoder failure on an earlier
+  /// frame is reported here or by finish().
+  core::Result<bool> write(core::Image frame);
 
   /// Closes the movie and gives it its final name; returns that name.
   core::Result<std::string> finish();
