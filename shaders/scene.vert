@@ -4,7 +4,7 @@
 layout(location = 0) in vec3 a_position;  // mesh frame
 layout(location = 1) in vec3 a_normal;
 layout(location = 2) in mat4 i_model;     // locations 2-5
-layout(location = 6) in vec4 i_colour;    // sRGB; a = 1 darkens the box's edges
+layout(location = 6) in vec4 i_colour;    // sRGB; a: 1 seams on the edges, 0.5 soft long sides, 0 plain
 
 uniform mat4 u_view_projection;
 

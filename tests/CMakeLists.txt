@@ -23,7 +23,8 @@ adam_test(script_tests script/parse_test.cpp script/print_test.cpp script/malfor
   script/roundtrip_test.cpp)
 
 set(ADAM_TEST_LIBS adam_render)
-adam_test(render_tests render/render_test.cpp render/errors_test.cpp render/camera_test.cpp render/meshes_test.cpp)
+adam_test(render_tests render/render_test.cpp render/errors_test.cpp render/camera_test.cpp render/meshes_test.cpp
+  render/frame_test.cpp)
 
 # the video tests read movies back with OpenCV and ffprobe
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc videoio)

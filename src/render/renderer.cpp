@@ -5,13 +5,14 @@
 // of shading. So:
 //   1. the shadow map is drawn from the light, around the cubes only;
 //   2. the background (ground, trail, sky) is drawn once per pixel; only the patch of
-//      ground the shadow map covers runs the shadowed ground shader;
+//      ground the shadow map covers runs the shadowed ground shader, and the trail
+//      smooths its own edges;
 //   3. the robot is drawn 4x multisampled, on a transparent layer and only within the
 //      rectangle it covers, then resolved;
 //   4. both are read back and the layer is laid over the background (its colours are
 //      premultiplied by coverage, so its edges blend smoothly into the ground).
-// The background has no edges that need smoothing except the thin trail and the
-// horizon, which the fog already softens.
+// Besides the trail, the background has no edges that need smoothing but the horizon,
+// which the fog already softens.
 
 #include <algorithm>
 #include <cmath>
@@ -311,7 +312,9 @@ core::Result<core::Image> Renderer::render(const Scene& scene) {
   const double aspect = static_cast<double>(w) / static_cast<double>(h);
   const Eigen::Matrix4d view_projection = projection_matrix(camera, aspect) * view_matrix(camera);
   const detail::LightView light = detail::light_view(scene, r.def.shadow_map_size);
-  const detail::Instances instances = detail::make_instances(scene);
+  // about two pixels at least, whatever the distance
+  const double pixel_per_metre = 2.0 * std::tan(core::deg_to_rad(camera.fov_y) / 2.0) / h;
+  const detail::Instances instances = detail::make_instances(scene, 2.0 * pixel_per_metre);
   fill(r.cubes, instances.cubes);
   fill(r.trail, instances.trail);
   fill(r.rods, instances.rods);
@@ -377,8 +380,6 @@ core::Result<core::Image> Renderer::render(const Scene& scene) {
   glClearStencil(0);
   glClear(GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);  // no colour clear: the sky covers what nothing else does
   if (!multisample) draw_robot();
-  use(r.scene);
-  draw(r.trail);
   // the shadow patch marks its pixels in the stencil, so that the plain ground drawn
   // next leaves them alone and nothing is shaded twice
   glEnable(GL_STENCIL_TEST);
@@ -395,6 +396,14 @@ core::Result<core::Image> Renderer::render(const Scene& scene) {
   glBindVertexArray(r.ground_vao);
   glDrawArrays(GL_TRIANGLE_STRIP, 4, 4);
   glDisable(GL_STENCIL_TEST);
+  // the trail over the ground, its soft sides blended
+  use(r.scene);
+  glEnable(GL_BLEND);
+  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  glDepthMask(GL_FALSE);
+  draw(r.trail);
+  glDepthMask(GL_TRUE);
+  glDisable(GL_BLEND);
   use(r.sky);
   const Eigen::Matrix3f camera_to_world = view_matrix(camera).block<3, 3>(0, 0).transpose().cast<float>();
   glUniformMatrix3fv(r.sky.camera_to_world, 1, GL_FALSE, camera_to_world.data());

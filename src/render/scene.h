@@ -52,10 +52,10 @@ struct Scene {
   std::vector<Cube> cubes;
   std::vector<HingeMark> hinges;
   std::vector<core::Vec3> path;  ///< centre-of-mass trail, drawn on the ground (z ignored)
-  double path_width = 0.012;     ///< m
+  double path_width = 0.02;      ///< m
   Camera camera;
   /// Direction the sunlight travels (pointing down), need not be unit length.
-  core::Vec3 light_direction{0.45, 0.35, -1.0};
+  core::Vec3 light_direction{0.27, 0.58, -0.77};
 };
 
 }  // namespace adam::render

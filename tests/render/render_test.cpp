@@ -183,10 +183,18 @@ TEST(Renderer, MultisamplingSmoothsEdges) {
   const core::Image one = draw(1);
   const core::Image four = draw(4);
   ASSERT_EQ(one.rgb.size(), four.rgb.size());
-  // smoothed edges hold in-between values the aliased picture lacks: count pixels that differ
+  // smoothed edges hold in-between values the aliased picture lacks: some pixels differ
+  // clearly, but the multisampled robot laid over the background is otherwise the same
+  // picture as the one drawn straight in
   int differ = 0;
-  for (std::size_t i = 0; i < one.rgb.size(); ++i) differ += std::abs(one.rgb[i] - four.rgb[i]) > 20;
+  double total = 0.0;
+  for (std::size_t i = 0; i < one.rgb.size(); ++i) {
+    const int d = std::abs(one.rgb[i] - four.rgb[i]);
+    differ += d > 20;
+    total += d;
+  }
   EXPECT_GT(differ, 50);
+  EXPECT_LT(total / static_cast<double>(one.rgb.size()), 1.5);
 }
 
 }  // namespace

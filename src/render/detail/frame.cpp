@@ -20,14 +20,16 @@ Eigen::Matrix4d transform(const core::Mat3& rotation, const core::Vec3& position
   return m;
 }
 
-Instance make_instance(const Eigen::Matrix4d& model, const Rgb& colour, bool seam) {
+enum class Edges { plain, seam, soft };
+
+Instance make_instance(const Eigen::Matrix4d& model, const Rgb& colour, Edges edges) {
   Instance inst{};
   const Eigen::Matrix4f m = model.cast<float>();
   std::copy(m.data(), m.data() + 16, inst.model);
   inst.colour[0] = colour.r;
   inst.colour[1] = colour.g;
   inst.colour[2] = colour.b;
-  inst.colour[3] = seam ? 1.0f : 0.0f;
+  inst.colour[3] = edges == Edges::seam ? 1.0f : edges == Edges::soft ? 0.5f : 0.0f;
   return inst;
 }
 
@@ -54,12 +56,12 @@ Eigen::Matrix4d orthographic(double half_width, double near, double far) {
 
 }  // namespace
 
-Instances make_instances(const Scene& scene) {
+Instances make_instances(const Scene& scene, double trail_width_per_metre) {
   Instances out;
   out.cubes.reserve(scene.cubes.size());
   for (const auto& c : scene.cubes)
     out.cubes.push_back(make_instance(
-        transform(c.pose.rotation, c.pose.position, core::Vec3::Constant(c.edge * kCubeInset)), c.colour, true));
+        transform(c.pose.rotation, c.pose.position, core::Vec3::Constant(c.edge * kCubeInset)), c.colour, Edges::seam));
   for (std::size_t i = 1; i < scene.path.size(); ++i) {
     const Eigen::Vector2d a = scene.path[i - 1].head<2>();
     const Eigen::Vector2d b = scene.path[i].head<2>();
@@ -69,15 +71,19 @@ Instances make_instances(const Scene& scene) {
     core::Mat3 rotation;
     rotation << along.x(), -along.y(), 0, along.y(), along.x(), 0, 0, 0, 1;
     const Eigen::Vector2d mid = (a + b) / 2.0;
-    // each piece overlaps the next by the width, so corners have no gaps
-    out.trail.push_back(make_instance(transform(rotation, core::Vec3(mid.x(), mid.y(), kTrailHeight / 2.0),
-                                                core::Vec3(length + scene.path_width, scene.path_width, kTrailHeight)),
-                                      kPathColour, false));
+    const core::Vec3 centre(mid.x(), mid.y(), kTrailHeight / 2.0);
+    const core::Vec3 to_eye = scene.camera.eye - centre;
+    const core::Vec3 across(-along.y(), along.x(), 0.0);
+    const double seen = std::max(across.cross(to_eye.normalized()).norm(), 0.1);
+    const double width = std::max(scene.path_width, trail_width_per_metre * to_eye.norm() / seen);
+    // the pieces meet end to end: overlapping, their soft sides would blend twice
+    out.trail.push_back(make_instance(transform(rotation, centre, core::Vec3(length, width, kTrailHeight)),
+                                      kPathColour, Edges::soft));
   }
   for (const auto& m : scene.hinges)
     out.rods.push_back(make_instance(
         transform(frame_with_y(m.axis), m.center, core::Vec3(2.0 * m.radius, m.length, 2.0 * m.radius)), m.colour,
-        false));
+        Edges::plain));
   return out;
 }
 

@@ -11,7 +11,8 @@
 
 namespace adam::render::detail {
 
-/// One box or rod: model matrix (column-major) and sRGB colour, a = 1 for a seam.
+/// One box or rod: model matrix (column-major) and sRGB colour; a says how its edges are
+/// drawn: 1 with a seam, 0.5 with soft long sides (blended), 0 plain.
 struct Instance {
   float model[16];
   float colour[4];
@@ -23,7 +24,10 @@ struct Instances {
   std::vector<Instance> rods;   ///< hinge marks, for the cylinder mesh
 };
 
-Instances make_instances(const Scene& scene);
+/// The trail is made wide enough to span `trail_width_per_metre` x its distance from
+/// the eye as seen from there (it lies flat, so seen from low it looks thinner), so
+/// that far away it stays a continuous line of a pixel or two.
+Instances make_instances(const Scene& scene, double trail_width_per_metre = 0.0);
 
 struct LightView {
   Eigen::Matrix4d view_projection = Eigen::Matrix4d::Identity();  ///< world to shadow-map clip space
