@@ -1,7 +1,9 @@
 // Frames per second of the movie pipeline: rendering alone, and rendering plus H.264
 // encoding, for the quadruped (20 cubes) and a snake of 20 powered modules (40 cubes),
 // at 640x480 and 1280x720. The robots slide across the ground so that the camera and
-// the trail change every frame, as in a real movie.
+// the trail change every frame, as in a real movie. fps counts frames per wall-clock
+// second; cpu_ms is the CPU time of all the process's threads (GL's and the encoder's)
+// per frame, which other work on the machine disturbs less.
 //   build/bench/bench_render [--benchmark_filter=...]
 
 #include <benchmark/benchmark.h>

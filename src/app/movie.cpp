@@ -155,10 +155,6 @@ core::Result<Movie> write_movie(const robot::Robot& robot, const sim::Trajectory
     core::Image& image = rendered.value();
     const Eigen::Vector2d moved = (frame.com - settled_com).head<2>();
     video::draw_caption(image, movie_caption(t, trajectory.settle, t < trajectory.settle ? 0.0 : moved.norm()));
-    if (auto written = writer->write(image); !written) {
-      remove_all(movie.stills);
-      return written.diagnostics();
-    }
     if (!options.frames_dir.empty() && t + 1e-9 >= next_still) {
       char name[32];
       std::snprintf(name, sizeof name, "frame_%04d.png", static_cast<int>(movie.stills.size()));
@@ -171,6 +167,10 @@ core::Result<Movie> write_movie(const robot::Robot& robot, const sim::Trajectory
       }
       movie.stills.push_back({still, t});
       next_still += options.frame_every;
+    }
+    if (auto written = writer->write(std::move(image)); !written) {
+      remove_all(movie.stills);
+      return written.diagnostics();
     }
   }
 

@@ -46,15 +46,6 @@ Sphere bounding_sphere(const std::vector<Cube>& cubes) {
   return s;
 }
 
-Sphere enclose(const Sphere& a, const Sphere& b) {
-  const double gap = (b.center - a.center).norm();
-  if (gap + b.radius <= a.radius) return a;
-  if (gap + a.radius <= b.radius) return b;
-  const double radius = (gap + a.radius + b.radius) / 2.0;
-  const core::Vec3 center = a.center + (b.center - a.center) * ((radius - a.radius) / gap);
-  return {center, radius};
-}
-
 std::string_view camera_mode_name(CameraMode mode) {
   switch (mode) {
     case CameraMode::chase: return "chase";

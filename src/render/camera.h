@@ -21,9 +21,6 @@ struct Sphere {
 /// A sphere that holds every cube whole.
 Sphere bounding_sphere(const std::vector<Cube>& cubes);
 
-/// A sphere that holds both spheres (not always the smallest one).
-Sphere enclose(const Sphere& a, const Sphere& b);
-
 enum class CameraMode { chase, top, fixed };
 
 std::string_view camera_mode_name(CameraMode mode);

@@ -52,15 +52,6 @@ TEST(Camera, BoundingSphereHoldsEveryCorner) {
   EXPECT_EQ(bounding_sphere({}).radius, 0.0);
 }
 
-TEST(Camera, EncloseHoldsBoth) {
-  const Sphere a{{0, 0, 0}, 1.0};
-  const Sphere b{{3, 0, 0}, 0.5};
-  const Sphere s = enclose(a, b);
-  EXPECT_NEAR(s.radius, 2.25, 1e-12);
-  EXPECT_NEAR(s.center.x(), 1.25, 1e-12);
-  EXPECT_EQ(enclose(a, Sphere{{0.1, 0, 0}, 0.2}).radius, 1.0);
-}
-
 TEST(Camera, ModeNamesRoundTrip) {
   for (CameraMode m : {CameraMode::chase, CameraMode::top, CameraMode::fixed})
     EXPECT_EQ(camera_mode_from_name(camera_mode_name(m)), m);
