@@ -47,12 +47,7 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(CLI11 REQUIRED)
 
 # [subsystems] one library each; arrows point one way (see tests/layering_test.cpp)
-add_subdirectory(src/core)
-add_subdirectory(src/robot)
-add_subdirectory(src/script)
-add_subdirectory(src/sim)
-add_subdirectory(src/evo)
-add_subdirectory(src/app)
+add_subdirectory(src)
 
 if(ADAM_FUZZ)
   add_subdirectory(tests/fuzz)

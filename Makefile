@@ -66,6 +66,7 @@ fuzz: fuzz-build
 
 bench: build
 	$(BUILD)/tests/bench_sim
+	$(BUILD)/tests/bench_render
 
 clean:
 	rm -rf $(BUILD) $(FUZZ_BUILD) $(SANITIZE_BUILD)

@@ -23,9 +23,19 @@ set(ADAM_TEST_LIBS adam_script)
 adam_test(script_tests script/parse_test.cpp script/print_test.cpp script/malformed_test.cpp
   script/roundtrip_test.cpp)
 
-set(ADAM_TEST_LIBS adam_app)
+set(ADAM_TEST_LIBS adam_render)
+adam_test(render_tests render/render_test.cpp render/errors_test.cpp render/camera_test.cpp render/meshes_test.cpp
+  render/frame_test.cpp)
+
+# the video tests read movies back with OpenCV and ffprobe
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc videoio)
+set(ADAM_TEST_LIBS adam_video ${OpenCV_LIBS})
+adam_test(video_tests video/png_test.cpp video/video_writer_test.cpp video/caption_test.cpp)
+
+set(ADAM_TEST_LIBS adam_app ${OpenCV_LIBS})
 adam_test(app_tests app/cli_test.cpp app/examples_test.cpp app/config_test.cpp app/simulate_test.cpp
-  app/fuzz_replay_test.cpp fuzz/checks.cpp layering_test.cpp)
+  app/fuzz_replay_test.cpp fuzz/checks.cpp layering_test.cpp app/scene_test.cpp app/movie_test.cpp
+  app/render_command_test.cpp)
 add_dependencies(app_tests adam)
 
 set(ADAM_TEST_LIBS adam_sim adam_script)
@@ -37,6 +47,10 @@ find_package(benchmark REQUIRED)
 add_executable(bench_sim bench/sim_bench.cpp)
 target_link_libraries(bench_sim PRIVATE adam_flags adam_sim adam_script PkgConfig::ODE benchmark::benchmark)
 target_compile_definitions(bench_sim PRIVATE ADAM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_executable(bench_render bench/render_bench.cpp)
+target_link_libraries(bench_render PRIVATE adam_flags adam_app benchmark::benchmark_main)
+target_include_directories(bench_render PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_compile_definitions(bench_render PRIVATE ADAM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # the script library only for the test that saved robots read back
 set(ADAM_TEST_LIBS adam_evo adam_script)

@@ -1,6 +1,7 @@
 #include <CLI/CLI.hpp>
 #include <ostream>
 
+#include "app/cli_options.h"
 #include "app/commands.h"
 
 namespace adam::app {
@@ -42,6 +43,10 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
   evo_cmd->add_flag("-q,--quiet", evolve.quiet, "No progress output");
   resume->excludes("config")->excludes("--out");
 
+  RenderOptions render;
+  auto* render_cmd = app.add_subcommand("render", "Draw a robot at rest into a PNG picture");
+  add_render_options(*render_cmd, render);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -52,6 +57,7 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
   if (fmt_cmd->parsed()) return run_fmt(fmt, out, err);
   if (sim_cmd->parsed()) return run_simulate(simulate, out, err);
   if (evo_cmd->parsed()) return run_evolve(evolve, out, err);
+  if (render_cmd->parsed()) return run_render(render, out, err);
   return kExitUsage;
 }
 

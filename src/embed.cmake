@@ -7,8 +7,8 @@ function(adam_embed_text target output header function)
   add_custom_command(
     OUTPUT ${output}
     COMMAND ${CMAKE_COMMAND} -DOUTPUT=${output} -DHEADER=${header} -DFUNCTION=${function}
-            "-DFILES=${joined}" -P ${PROJECT_SOURCE_DIR}/cmake/embed_text.cmake
-    DEPENDS ${files} ${PROJECT_SOURCE_DIR}/cmake/embed_text.cmake
+            "-DFILES=${joined}" -P ${PROJECT_SOURCE_DIR}/src/embed_text.cmake
+    DEPENDS ${files} ${PROJECT_SOURCE_DIR}/src/embed_text.cmake
     COMMENT "Embedding ${function}"
     VERBATIM)
   target_sources(${target} PRIVATE ${output})

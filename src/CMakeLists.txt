@@ -1,0 +1,12 @@
+# one library per subsystem, in the order of their dependencies (see DESIGN.md and
+# tests/layering_test.cpp); text files the binary carries are embedded at build time
+include(${CMAKE_CURRENT_SOURCE_DIR}/embed.cmake)
+
+add_subdirectory(core)
+add_subdirectory(robot)
+add_subdirectory(script)
+add_subdirectory(sim)
+add_subdirectory(evo)
+add_subdirectory(render)
+add_subdirectory(video)
+add_subdirectory(app)
