@@ -24,14 +24,8 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
   fmt_cmd->add_flag("--check", fmt.check, "Only check: exit 1 if the file is not in canonical form")->excludes(in_place);
 
   SimulateOptions simulate;
-  auto* sim_cmd = app.add_subcommand("simulate", "Simulate a robot and print the distance it travels");
-  sim_cmd->add_option("robot", simulate.robot, "Robot script (.adam)")->required();
-  sim_cmd->add_option("--config", simulate.config, "Config file (TOML) whose [simulation] section sets the physics");
-  sim_cmd->add_option("--seconds", simulate.seconds, "Length of the timed phase in s (overrides the config)");
-  sim_cmd->add_flag("--json", simulate.json, "Print the result as one JSON object");
-  sim_cmd->add_option("--trajectory", simulate.trajectory, "Write every cube's pose per frame to this CSV file");
-  sim_cmd->add_option("--fps", simulate.fps, "Frames per second of recordings")->check(CLI::Range(1.0, 1000.0))
-      ->capture_default_str();
+  auto* sim_cmd = app.add_subcommand("simulate", "Simulate a robot; print the distance it travels, record a movie");
+  add_simulate_options(*sim_cmd, simulate);
 
   EvolveOptions evolve;
   auto* evo_cmd = app.add_subcommand("evolve", "Co-evolve robots' bodies and controllers; write a run folder");

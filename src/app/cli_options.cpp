@@ -32,4 +32,26 @@ void add_render_options(CLI::App& command, RenderOptions& options) {
   command.add_option("--shaders", options.shaders, "Load the shaders from this directory instead of the built-in ones");
 }
 
+void add_simulate_options(CLI::App& command, SimulateOptions& o) {
+  command.add_option("robot", o.robot, "Robot script (.adam)")->required();
+  command.add_option("--config", o.config, "Config file (TOML) whose [simulation] section sets the physics");
+  command.add_option("--seconds", o.seconds, "Length of the timed phase in s (overrides the config)");
+  command.add_flag("--json", o.json, "Print the result as one JSON object");
+  command.add_option("--trajectory", o.trajectory, "Write every cube's pose per frame to this CSV file");
+  command.add_option("--fps", o.fps, "Frames per second of recordings and movies")
+      ->check(CLI::Range(1.0, 240.0))
+      ->capture_default_str();
+  auto* video = command.add_option("--video", o.video, "Record a movie of the whole episode (.mp4 H.264, or .webm)");
+  command.add_option("--size", o.size, "Movie size in pixels, both even")->check(image_size_validator())
+      ->capture_default_str();
+  command.add_option("--camera", o.camera, "Camera: chase (follows the robot), top, or fixed")
+      ->check(camera_validator())
+      ->capture_default_str();
+  command.add_option("--frames", o.frames, "Also write PNG stills of the movie into this folder")->needs(video);
+  command.add_option("--frame-every", o.frame_every, "Seconds between stills")
+      ->check(CLI::Range(0.01, 3600.0))
+      ->capture_default_str();
+  command.add_option("--shaders", o.shaders, "Load the shaders from this directory instead of the built-in ones");
+}
+
 }  // namespace adam::app

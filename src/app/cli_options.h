@@ -17,4 +17,7 @@ CLI::Validator camera_validator();
 /// The options of `adam render` on `command`, stored into `options`.
 void add_render_options(CLI::App& command, RenderOptions& options);
 
+/// The options of `adam simulate`.
+void add_simulate_options(CLI::App& command, SimulateOptions& options);
+
 }  // namespace adam::app

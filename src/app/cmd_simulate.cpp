@@ -4,6 +4,9 @@
 #include "app/commands.h"
 #include "app/config.h"
 #include "app/files.h"
+#include "app/image_size.h"
+#include "app/movie.h"
+#include "app/shader_files.h"
 #include "app/trajectory_csv.h"
 #include "core/numbers.h"
 #include "script/script.h"
@@ -66,19 +69,51 @@ int run_simulate(const SimulateOptions& options, std::ostream& out, std::ostream
     err << core::format_all(loaded.diagnostics());
     return kExitInvalid;
   }
+  // a movie's inputs are checked before the simulation runs
+  MovieOptions movie;
+  render::ShaderSources shaders;
+  if (!options.video.empty()) {
+    const auto size = parse_image_size(options.size);
+    const auto camera = render::camera_mode_from_name(options.camera);
+    if (!size || !camera) {
+      err << "adam simulate: bad --size or --camera\n";
+      return kExitUsage;
+    }
+    auto loaded_shaders = load_shaders(options.shaders);
+    if (!loaded_shaders) {
+      err << core::format_all(loaded_shaders.diagnostics());
+      return kExitInvalid;
+    }
+    shaders = std::move(loaded_shaders).value();
+    movie = {size->width, size->height, options.fps, *camera, options.frames, options.frame_every, &shaders};
+  }
+
   const sim::Recording recording{options.fps};
   sim::Trajectory trajectory;
-  const bool record = !options.trajectory.empty();
+  const bool record = !options.trajectory.empty() || !options.video.empty();
   const auto result = sim::simulate(loaded->robot, settings, record ? &recording : nullptr, &trajectory);
-  if (record) {
+  if (options.json) out << to_json(loaded->robot.name, result, settings).dump(2) << "\n";
+  else print_summary(loaded->robot.name, result, out);
+
+  if (!options.trajectory.empty()) {
     const auto written = write_text_file(options.trajectory, trajectory_csv(trajectory));
     if (!written) {
       err << core::format_all(written.diagnostics());
       return kExitInvalid;
     }
   }
-  if (options.json) out << to_json(loaded->robot.name, result, settings).dump(2) << "\n";
-  else print_summary(loaded->robot.name, result, out);
+  if (!options.video.empty()) {
+    const auto made = write_movie(loaded->robot, trajectory, options.video, movie);
+    if (!made) {
+      err << core::format_all(made.diagnostics());
+      return kExitInvalid;
+    }
+    err << core::format_all(made->notes);
+    if (!options.json)
+      out << "  movie " << made->path << ": " << made->frames << " frames, " << core::format_fixed(made->seconds, 2)
+          << " s" << (made->stills.empty() ? "" : ", " + std::to_string(made->stills.size()) + " stills in " + options.frames)
+          << "\n";
+  }
   return kExitOk;
 }
 

@@ -29,7 +29,13 @@ struct SimulateOptions {
   std::optional<double> seconds;  ///< overrides simulation.seconds
   bool json = false;
   std::string trajectory;         ///< CSV output path; empty = none
-  double fps = 30.0;              ///< frames per second of recordings
+  double fps = 30.0;              ///< frames per second of recordings and movies
+  std::string video;              ///< movie output (.mp4, or .webm); empty = none
+  std::string size = "640x480";   ///< movie size, WxH, both even
+  std::string camera = "chase";   ///< chase, top or fixed
+  std::string frames;             ///< folder for PNG stills of the movie; empty = none
+  double frame_every = 1.0;       ///< s between stills
+  std::string shaders;            ///< shader directory; empty: the built-in shaders
 };
 int run_simulate(const SimulateOptions& options, std::ostream& out, std::ostream& err);
 

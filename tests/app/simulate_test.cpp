@@ -27,6 +27,7 @@ Ran simulate(SimulateOptions o) {
   return {code, out.str(), err.str()};
 }
 
+namespace fs = std::filesystem;
 using adam::testing::read_file;
 
 class Simulate : public ::testing::Test {
@@ -127,6 +128,61 @@ TEST_F(Simulate, UnwritableTrajectoryIsAnError) {
   const Ran r = simulate(o);
   EXPECT_EQ(r.code, 1);
   EXPECT_NE(r.err.find("no/such/dir"), std::string::npos) << r.err;
+}
+
+}  // namespace
+}  // namespace adam::app
+
+namespace adam::app {
+namespace {
+
+std::string ffprobe(const std::string& path) {
+  const std::string cmd = "ffprobe -v error -select_streams v:0 -count_frames -show_entries "
+                          "stream=codec_name,width,height,nb_read_frames -of csv=p=0 " + path;
+  std::string out;
+  if (FILE* p = popen(cmd.c_str(), "r")) {
+    char buf[256];
+    while (fgets(buf, sizeof buf, p)) out += buf;
+    pclose(p);
+  }
+  return out;
+}
+
+TEST_F(Simulate, VideoOfTheWholeEpisode) {
+  SimulateOptions o;
+  o.robot = example("quadruped");
+  o.seconds = 2.0;
+  o.video = dir + "/q.mp4";
+  o.frames = dir + "/frames";
+  o.size = "320x240";
+  const Ran r = simulate(o);
+  ASSERT_EQ(r.code, 0) << r.err;
+  // settle 1 s + 2 s at 30 fps, first frame included
+  EXPECT_EQ(ffprobe(o.video), "h264,320,240,91\n");
+  EXPECT_NE(r.out.find("91 frames, 3.03 s, 4 stills"), std::string::npos) << r.out;
+  EXPECT_TRUE(fs::exists(dir + "/frames/frame_0003.png"));
+}
+
+TEST_F(Simulate, BadMovieRequestsFailBeforeAnythingIsWritten) {
+  SimulateOptions o;
+  o.robot = example("caterpillar");
+  o.seconds = 1.0;
+  o.video = dir + "/odd.mp4";
+  o.size = "321x240";
+  Ran r = simulate(o);
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.err.find("even"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(o.video));
+  o.size = "320x240";
+  o.shaders = dir + "/no_shaders";
+  r = simulate(o);
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.err.find("no_shaders"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(o.video));
+  // stills need a movie
+  const std::string cmd = std::string(ADAM_BINARY) + " simulate " + example("caterpillar") + " --frames " + dir +
+                          "/f >/dev/null 2>&1";
+  EXPECT_EQ(WEXITSTATUS(std::system(cmd.c_str())), 2);
 }
 
 }  // namespace
