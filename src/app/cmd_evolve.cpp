@@ -46,8 +46,6 @@ core::Result<Setup> new_run(const EvolveOptions& o) {
   s.config = *config;
   s.config_name = o.config.empty() ? "default" : fs::path(o.config).stem().string();
   s.dir = o.out.empty() ? "out/" + s.config_name + "-" + std::to_string(s.config.seed) : o.out;
-  if (o.workers) s.config.evolution.workers = *o.workers;
-  if (auto d = evo::validate(s.config.evolution); !d.empty()) return d;
   if (auto c = create_run_folder(s.dir); !c) return c.diagnostics();
   if (auto w = write_text_file(s.dir + "/" + kConfigFile, write_config(s.config)); !w) return w.diagnostics();
   s.context.clock.started = utc_now();
@@ -78,7 +76,6 @@ core::Result<Setup> resumed_run(const EvolveOptions& o) {
   } else {
     s.context.clock.started = utc_now();  // stopped before its first checkpoint: start over
   }
-  if (o.workers) s.config.evolution.workers = *o.workers;
   return s;
 }
 
@@ -92,8 +89,12 @@ int run_evolve(const EvolveOptions& options, std::ostream& out, std::ostream& er
   s.context.seconds = s.config.simulation.seconds;
   Progress progress(err, ::isatty(STDERR_FILENO) != 0, options.quiet);
 
-  // 1. workers first: fork() before anything starts threads
-  const evo::PoolOptions pool_options = evo::pool_options(s.config.evolution);
+  // 1. workers first: fork() before anything starts threads. A --workers override
+  //    changes no result, so the config and the checkpoint keep the configured count;
+  //    run.json records the one used.
+  evo::Config pool_config = s.config.evolution;
+  if (options.workers) pool_config.workers = *options.workers;
+  const evo::PoolOptions pool_options = evo::pool_options(pool_config);
   evo::ProcessPool pool(sim_evaluator(s.config.simulation), pool_options);
   s.context.clock.workers = pool.workers();
   InterruptGuard interrupt;
