@@ -1,6 +1,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <csignal>
 #include <filesystem>
 #include <optional>
 #include <ostream>
@@ -14,6 +15,7 @@
 #include "app/run_folder.h"
 #include "app/sim_evaluator.h"
 #include "core/numbers.h"
+#include "evo/mpi_evaluator.h"
 #include "evo/process_pool.h"
 
 namespace adam::app {
@@ -79,24 +81,11 @@ core::Result<Setup> resumed_run(const EvolveOptions& o) {
   return s;
 }
 
-}  // namespace
-
-int run_evolve(const EvolveOptions& options, std::ostream& out, std::ostream& err) {
-  auto setup = options.resume.empty() ? new_run(options) : resumed_run(options);
-  if (!setup) return fail(err, setup.diagnostics());
-  Setup& s = *setup;
-  s.context.config_name = s.config_name;
-  s.context.seconds = s.config.simulation.seconds;
+// the run itself, whichever evaluator spreads the work
+int evolve(Setup& s, evo::Evaluator& pool, int workers, const EvolveOptions& options, std::ostream& out,
+           std::ostream& err) {
   Progress progress(err, ::isatty(STDERR_FILENO) != 0, options.quiet);
-
-  // 1. workers first: fork() before anything starts threads. A --workers override
-  //    changes no result, so the config and the checkpoint keep the configured count;
-  //    run.json records the one used.
-  evo::Config pool_config = s.config.evolution;
-  if (options.workers) pool_config.workers = *options.workers;
-  const evo::PoolOptions pool_options = evo::pool_options(pool_config);
-  evo::ProcessPool pool(sim_evaluator(s.config.simulation), pool_options);
-  s.context.clock.workers = pool.workers();
+  s.context.clock.workers = workers;
   InterruptGuard interrupt;
   const auto session_start = Clock::now();
   std::int64_t session_evaluations = 0;
@@ -121,7 +110,7 @@ int run_evolve(const EvolveOptions& options, std::ostream& out, std::ostream& er
     s.run.emplace(std::move(created).value());
   }
   evo::Evolution& run = *s.run;
-  progress.say((s.fresh ? "evolving into " : "resuming ") + s.dir + " (" + std::to_string(pool.workers()) +
+  progress.say((s.fresh ? "evolving into " : "resuming ") + s.dir + " (" + std::to_string(workers) +
                " workers; baselines: " + baseline_text + ")");
 
   // 3. the loop: save after every iteration, stop cleanly when asked
@@ -164,6 +153,49 @@ int run_evolve(const EvolveOptions& options, std::ostream& out, std::ostream& er
       << core::format_double(s.config.simulation.seconds) << " s (baselines: " << baseline_text << ")\n"
       << "run folder: " << s.dir << "\n";
   return kExitOk;
+}
+
+core::Result<Setup> setup_run(const EvolveOptions& options) {
+  auto setup = options.resume.empty() ? new_run(options) : resumed_run(options);
+  if (!setup) return setup;
+  setup->context.config_name = setup->config_name;
+  setup->context.seconds = setup->config.simulation.seconds;
+  return setup;
+}
+
+// under mpirun: rank 0 runs the evolution, the other ranks only evaluate, with the
+// settings rank 0 sends them (they touch no file)
+int evolve_mpi(const EvolveOptions& options, std::ostream& out, std::ostream& err) {
+  evo::MpiSession mpi(nullptr, nullptr);
+  if (mpi.rank() > 0) {
+    std::signal(SIGINT, SIG_IGN);  // Ctrl-C is rank 0's to handle
+    const std::string settings = evo::broadcast_from_root("");
+    if (settings.empty()) return kExitInvalid;  // rank 0 could not start the run
+    const auto config = parse_config(settings, "settings from rank 0");
+    if (!config) return fail(err, config.diagnostics());
+    evo::serve_mpi_rank(sim_evaluator(config->simulation));
+    return kExitOk;
+  }
+  auto setup = setup_run(options);
+  evo::broadcast_from_root(setup ? write_config(setup->config) : "");
+  if (!setup) return fail(err, setup.diagnostics());
+  evo::MpiEvaluator evaluator(sim_evaluator(setup->config.simulation), mpi.size());
+  return evolve(*setup, evaluator, evaluator.workers(), options, out, err);
+}
+
+}  // namespace
+
+int run_evolve(const EvolveOptions& options, std::ostream& out, std::ostream& err) {
+  if (options.mpi || evo::launched_by_mpi()) return evolve_mpi(options, out, err);
+  auto setup = setup_run(options);
+  if (!setup) return fail(err, setup.diagnostics());
+  // workers first: fork() before anything starts threads. A --workers override changes
+  // no result, so the config and the checkpoint keep the configured count; run.json
+  // records the one used.
+  evo::Config pool_config = setup->config.evolution;
+  if (options.workers) pool_config.workers = *options.workers;
+  evo::ProcessPool pool(sim_evaluator(setup->config.simulation), evo::pool_options(pool_config));
+  return evolve(*setup, pool, pool.workers(), options, out, err);
 }
 
 }  // namespace adam::app

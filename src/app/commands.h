@@ -45,6 +45,7 @@ struct EvolveOptions {
   std::string resume;           ///< folder of a run to continue
   std::optional<int> workers;   ///< overrides evolution.workers
   bool quiet = false;
+  bool mpi = false;             ///< spread over MPI ranks even if no MPI launcher is seen
 };
 int run_evolve(const EvolveOptions& options, std::ostream& out, std::ostream& err);
 

@@ -11,8 +11,10 @@ add_library(adam_evo STATIC
   bytes.cpp
   robot_codec.cpp
   process_pool.cpp
+  mpi_evaluator.cpp
   offspring.cpp
   run_log.cpp
   evolution.cpp
   checkpoint.cpp)
-target_link_libraries(adam_evo PUBLIC adam_robot)
+find_package(MPI REQUIRED COMPONENTS CXX)
+target_link_libraries(adam_evo PUBLIC adam_robot PRIVATE MPI::MPI_CXX)

@@ -1,6 +1,7 @@
 #pragma once
 // Running `adam evolve` as the user does (a child process), and comparing run folders.
 
+#include <fcntl.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>

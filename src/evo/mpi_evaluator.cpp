@@ -1,0 +1,121 @@
+#include "evo/mpi_evaluator.h"
+
+#include <mpi.h>
+
+#include <cstdlib>
+#include <deque>
+#include <stdexcept>
+
+#include "evo/bytes.h"
+#include "evo/robot_codec.h"
+
+namespace adam::evo {
+
+namespace {
+
+constexpr int kJobTag = 1;
+constexpr int kResultTag = 2;
+constexpr int kStopTag = 3;
+
+void send(const std::string& bytes, int to, int tag) {
+  MPI_Send(bytes.data(), static_cast<int>(bytes.size()), MPI_BYTE, to, tag, MPI_COMM_WORLD);
+}
+
+// the next message from `from` (or any rank), whole
+std::string receive(int from, int& source, int& tag) {
+  MPI_Status status;
+  MPI_Probe(from, MPI_ANY_TAG, MPI_COMM_WORLD, &status);
+  int size = 0;
+  MPI_Get_count(&status, MPI_BYTE, &size);
+  std::string bytes(static_cast<std::size_t>(size), '\0');
+  MPI_Recv(bytes.data(), size, MPI_BYTE, status.MPI_SOURCE, status.MPI_TAG, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+  source = status.MPI_SOURCE;
+  tag = status.MPI_TAG;
+  return bytes;
+}
+
+}  // namespace
+
+MpiSession::MpiSession(int* argc, char*** argv) {
+  MPI_Init(argc, argv);
+  MPI_Comm_rank(MPI_COMM_WORLD, &m_rank);
+  MPI_Comm_size(MPI_COMM_WORLD, &m_size);
+}
+
+MpiSession::~MpiSession() { MPI_Finalize(); }
+
+bool launched_by_mpi() {
+  for (const char* var : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "PMIX_RANK", "MPI_LOCALNRANKS"})
+    if (std::getenv(var)) return true;
+  return false;
+}
+
+MpiEvaluator::MpiEvaluator(EvaluateOne fn, int size) : m_fn(std::move(fn)), m_size(size) {}
+
+MpiEvaluator::~MpiEvaluator() {
+  for (int r = 1; r < m_size; ++r) send("", r, kStopTag);
+}
+
+std::vector<Evaluation> MpiEvaluator::evaluate(const std::vector<robot::Robot>& robots) {
+  std::vector<Evaluation> out(robots.size());
+  if (m_size <= 1) {
+    for (std::size_t i = 0; i < robots.size(); ++i) out[i] = evaluate_guarded(m_fn, robots[i]);
+    return out;
+  }
+  // one robot at a time to each idle rank, the next as soon as it answers
+  std::size_t next = 0, pending = 0;
+  const auto hand_out = [&](int rank) {
+    ByteWriter job;
+    job.u32(static_cast<std::uint32_t>(next));
+    write_robot(job, robots[next]);
+    send(job.bytes(), rank, kJobTag);
+    ++next;
+    ++pending;
+  };
+  for (int r = 1; r < m_size && next < robots.size(); ++r) hand_out(r);
+  while (pending > 0) {
+    int source = 0, tag = 0;
+    const std::string reply = receive(MPI_ANY_SOURCE, source, tag);
+    ByteReader in(reply);
+    const std::uint32_t index = in.u32();
+    Evaluation e;
+    e.fitness = in.f64();
+    e.failure = in.str();
+    if (tag != kResultTag || !in.ok() || !in.at_end() || index >= out.size())
+      throw std::runtime_error("malformed result from MPI rank " + std::to_string(source));
+    out[index] = std::move(e);
+    --pending;
+    if (next < robots.size()) hand_out(source);
+  }
+  return out;
+}
+
+void serve_mpi_rank(const EvaluateOne& fn) {
+  for (;;) {
+    int source = 0, tag = 0;
+    const std::string job = receive(0, source, tag);
+    if (tag == kStopTag) return;
+    ByteReader in(job);
+    const std::uint32_t index = in.u32();
+    const robot::Robot robot = read_robot(in);
+    if (!in.ok() || !in.at_end()) throw std::runtime_error("malformed job from MPI rank 0");
+    const Evaluation e = evaluate_guarded(fn, robot);
+    ByteWriter reply;
+    reply.u32(index);
+    reply.f64(e.fitness);
+    reply.str(e.failure);
+    send(reply.bytes(), 0, kResultTag);
+  }
+}
+
+std::string broadcast_from_root(const std::string& text) {
+  int rank = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  unsigned long long size = rank == 0 ? text.size() : 0;
+  MPI_Bcast(&size, 1, MPI_UNSIGNED_LONG_LONG, 0, MPI_COMM_WORLD);
+  std::string out = rank == 0 ? text : std::string(static_cast<std::size_t>(size), '\0');
+  MPI_Bcast(out.data(), static_cast<int>(size), MPI_BYTE, 0, MPI_COMM_WORLD);
+  return out;
+}
+
+}  // namespace adam::evo

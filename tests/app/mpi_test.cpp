@@ -1,0 +1,66 @@
+// `adam evolve` under mpirun: the same run with any number of ranks, and a rank that dies
+// leaves a checkpoint that resumes without MPI.
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "app/evolve_support.h"
+
+namespace adam::app {
+namespace {
+
+using namespace adam::testing;
+
+// mpirun as root needs these; --oversubscribe allows more ranks than cores
+const std::vector<std::string> kMpiEnv = {"OMPI_ALLOW_RUN_AS_ROOT=1", "OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1"};
+
+int run_mpirun(int ranks, const std::vector<std::string>& args, const std::string& log,
+               std::vector<std::string> env = kMpiEnv) {
+  const std::string cmd = "mpirun --oversubscribe -np " + std::to_string(ranks) + " " + ADAM_BINARY;
+  std::string line;
+  for (const auto& e : env) line += e + " ";
+  line += cmd;
+  for (const auto& a : args) line += " " + a;
+  line += " >" + log + " 2>&1";
+  const int status = std::system(line.c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+}
+
+class Mpi : public ::testing::Test {
+ protected:
+  void SetUp() override { write_file(tmp / "tiny.toml", kTinyConfig); }
+  TempDir tmp;
+};
+
+TEST_F(Mpi, AnyNumberOfRanksGivesTheSameRunAsOneProcess) {
+  ASSERT_EQ(run_adam({"evolve", tmp / "tiny.toml", "--out", tmp / "ref", "--quiet", "--workers", "1"}, tmp / "ref.log"),
+            0);
+  const auto reference = comparable_files(tmp / "ref");
+  for (int ranks : {1, 2, 3}) {
+    SCOPED_TRACE(ranks);
+    const std::string dir = tmp / ("mpi" + std::to_string(ranks));
+    ASSERT_EQ(run_mpirun(ranks, {"evolve", tmp / "tiny.toml", "--out", dir, "--quiet"}, tmp / "mpi.log"), 0)
+        << read_file(tmp / "mpi.log");
+    EXPECT_EQ(comparable_files(dir), reference);
+    const auto j = nlohmann::json::parse(read_file(dir + "/run.json"));
+    EXPECT_EQ(j["workers"].get<int>(), ranks > 1 ? ranks - 1 : 1);
+  }
+}
+
+TEST_F(Mpi, ADeadRankStopsTheRunWithItsCheckpointIntact) {
+  // every robot of 3 modules crashes the rank that evaluates it
+  const std::string dir = tmp / "dies";
+  auto env = kMpiEnv;
+  env.push_back("ADAM_TEST_FAULT=crash:3");
+  const int code = run_mpirun(3, {"evolve", tmp / "tiny.toml", "--out", dir, "--quiet"}, tmp / "dies.log", env);
+  EXPECT_NE(code, 0);
+  const std::string log = read_file(tmp / "dies.log");
+  EXPECT_NE(log.find("signal 11"), std::string::npos) << log;
+  // resumed without MPI (and without the fault) it ends as a run that never failed
+  ASSERT_EQ(run_adam({"evolve", "--resume", dir, "--quiet"}, tmp / "resume.log"), 0) << read_file(tmp / "resume.log");
+  ASSERT_EQ(run_adam({"evolve", tmp / "tiny.toml", "--out", tmp / "ref", "--quiet"}, tmp / "ref.log"), 0);
+  EXPECT_EQ(comparable_files(dir), comparable_files(tmp / "ref"));
+}
+
+}  // namespace
+}  // namespace adam::app
