@@ -35,7 +35,7 @@ adam_test(video_tests video/png_test.cpp video/video_writer_test.cpp video/capti
 set(ADAM_TEST_LIBS adam_app ${OpenCV_LIBS})
 adam_test(app_tests app/cli_test.cpp app/examples_test.cpp app/config_test.cpp app/simulate_test.cpp
   app/fuzz_replay_test.cpp fuzz/checks.cpp layering_test.cpp app/scene_test.cpp app/movie_test.cpp
-  app/render_command_test.cpp app/evolve_test.cpp app/mpi_test.cpp)
+  app/render_command_test.cpp app/evolve_test.cpp app/mpi_test.cpp app/faults_test.cpp)
 add_dependencies(app_tests adam)
 
 set(ADAM_TEST_LIBS adam_sim adam_script)

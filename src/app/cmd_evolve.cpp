@@ -57,6 +57,8 @@ core::Result<Setup> new_run(const EvolveOptions& o) {
 core::Result<Setup> resumed_run(const EvolveOptions& o) {
   Setup s;
   s.dir = o.resume;
+  if (!fs::exists(s.dir + "/" + kConfigFile))
+    return core::error_at(s.dir, 0, 0, std::string("holds no run to resume (no ") + kConfigFile + ")");
   auto config = load_config(s.dir + "/" + kConfigFile);
   if (!config) return config.diagnostics();
   s.config = *config;
@@ -131,8 +133,8 @@ int evolve(Setup& s, evo::Evaluator& pool, int workers, const EvolveOptions& opt
     run.set_wall_seconds(wall_before + session);
     if (auto saved = save(false); !saved) {
       progress.finish();
-      err << core::format_all(saved.diagnostics())
-          << "adam: the run stopped; the last checkpoint in " << s.dir << " is intact\n";
+      err << core::format_all(saved.diagnostics()) << "adam: the run stopped; the last checkpoint in " << s.dir
+          << " is intact: resume with 'adam evolve --resume " << s.dir << "'\n";
       return kExitInvalid;
     }
     const double rate = session > 0 ? static_cast<double>(session_evaluations) / session : 0.0;
@@ -146,7 +148,13 @@ int evolve(Setup& s, evo::Evaluator& pool, int workers, const EvolveOptions& opt
       return 128 + InterruptGuard::signal_number();
     }
   }
-  if (auto saved = save(true); !saved) return fail(err, saved.diagnostics());
+  if (auto saved = save(true); !saved) {
+    progress.finish();
+    err << core::format_all(saved.diagnostics())
+        << "adam: the run ended but its last files could not be written; the checkpoint in " << s.dir
+        << " is intact: free some space and run 'adam evolve --resume " << s.dir << "'\n";
+    return kExitInvalid;
+  }
   progress.finish();
   const auto& best = run.best();
   out << "best robot: id " << best.id << ", " << core::format_fixed(best.fitness, 3) << " m in "

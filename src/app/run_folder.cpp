@@ -48,7 +48,7 @@ core::Result<bool> create_run_folder(const std::string& dir) {
       return fail(dir, "is not empty: continue that run with 'adam evolve --resume " + dir +
                            "', or choose another folder with --out");
   }
-  fs::create_directories(fs::path(dir) / "best", ec);
+  fs::create_directories(dir, ec);
   if (ec) return fail(dir, "cannot create the run folder: " + ec.message());
   return true;
 }
@@ -137,6 +137,9 @@ core::Result<bool> save_run(const std::string& dir, const evo::Evolution& run, c
   if (auto r = write(dir + "/failures.csv", failures_csv(state.failures)); !r) return r;
   const std::string distance = " m: the distance covered in " + core::format_double(context.seconds) + " s";
   if (auto r = write(dir + "/log.csv", log_csv(state.log)); !r) return r;
+  std::error_code ec;
+  fs::create_directories(dir + "/best", ec);
+  if (ec) return fail(dir + "/best", "cannot create the folder: " + ec.message());
   for (const auto& best : state.bests) {
     const std::string path = dir + "/" + best_file(best);
     if (fs::exists(path)) continue;
@@ -148,8 +151,8 @@ core::Result<bool> save_run(const std::string& dir, const evo::Evolution& run, c
     if (auto r = write(path, text); !r) return r;
   }
   if (final) {
-    std::error_code ec;
     fs::create_directories(dir + "/hall_of_fame", ec);
+    if (ec) return fail(dir + "/hall_of_fame", "cannot create the folder: " + ec.message());
     const auto ranking = run.ranking();
     const int n = std::min<int>(kHallOfFame, static_cast<int>(ranking.order.size()));
     for (int r = 0; r < n; ++r) {

@@ -23,7 +23,8 @@ inline constexpr const char* kCheckpointFile = "checkpoint.bin";
 inline constexpr const char* kConfigFile = "config.toml";
 inline constexpr int kHallOfFame = 10;
 
-/// Makes `dir` (and its parents) for a new run; refuses a folder that is not empty.
+/// Makes `dir` (and its parents) for a new run; refuses a folder that is not empty. The
+/// config is the first file a run writes, so a folder without one holds no run.
 core::Result<bool> create_run_folder(const std::string& dir);
 
 /// log.csv: the header and one row per iteration; fitness columns exact.

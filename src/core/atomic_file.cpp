@@ -24,14 +24,14 @@ std::string parent_dir(const std::string& path) {
 std::string write_file_atomic(const std::string& path, std::string_view data) {
   const std::string tmp = path + ".tmp." + std::to_string(::getpid());
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (fd < 0) return failure("cannot create", tmp);
+  if (fd < 0) return failure("cannot write", path);
   const char* p = data.data();
   std::size_t left = data.size();
   while (left > 0) {
     const ssize_t n = ::write(fd, p, left);
     if (n < 0) {
       if (errno == EINTR) continue;
-      std::string msg = failure("cannot write", tmp);
+      std::string msg = failure("cannot write", path);
       ::close(fd);
       ::unlink(tmp.c_str());
       return msg;
@@ -42,12 +42,12 @@ std::string write_file_atomic(const std::string& path, std::string_view data) {
   const bool synced = ::fsync(fd) == 0;
   const bool closed = ::close(fd) == 0;
   if (!synced || !closed) {
-    std::string msg = failure("cannot flush", tmp);
+    std::string msg = failure("cannot write", path);
     ::unlink(tmp.c_str());
     return msg;
   }
   if (::rename(tmp.c_str(), path.c_str()) != 0) {
-    std::string msg = failure("cannot rename onto", path);
+    std::string msg = failure("cannot replace", path);
     ::unlink(tmp.c_str());
     return msg;
   }

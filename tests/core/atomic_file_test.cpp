@@ -46,12 +46,12 @@ TEST_F(AtomicFile, FailedRenameLeavesTargetAndNoTempFile) {
 TEST_F(AtomicFile, ParentThatIsAFileIsAnError) {
   std::ofstream(dir + "/file") << "x";
   const std::string err = write_file_atomic(dir + "/file/a.txt", "x");
-  EXPECT_NE(err.find("cannot create"), std::string::npos) << err;
+  EXPECT_NE(err.find("cannot write '" + dir + "/file/a.txt'"), std::string::npos) << err;
 }
 
 TEST_F(AtomicFile, MissingDirectoryIsAnError) {
   const std::string err = write_file_atomic(dir + "/no/such/a.txt", "x");
-  EXPECT_NE(err.find("cannot create"), std::string::npos) << err;
+  EXPECT_NE(err.find("cannot write '" + dir + "/file/a.txt'"), std::string::npos) << err;
 }
 
 }  // namespace
