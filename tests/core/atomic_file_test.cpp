@@ -51,7 +51,7 @@ TEST_F(AtomicFile, ParentThatIsAFileIsAnError) {
 
 TEST_F(AtomicFile, MissingDirectoryIsAnError) {
   const std::string err = write_file_atomic(dir + "/no/such/a.txt", "x");
-  EXPECT_NE(err.find("cannot write '" + dir + "/file/a.txt'"), std::string::npos) << err;
+  EXPECT_NE(err.find("cannot write '" + dir + "/no/such/a.txt'"), std::string::npos) << err;
 }
 
 }  // namespace
