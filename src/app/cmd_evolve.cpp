@@ -59,6 +59,7 @@ core::Result<Setup> resumed_run(const EvolveOptions& o) {
   s.dir = o.resume;
   if (!fs::exists(s.dir + "/" + kConfigFile))
     return core::error_at(s.dir, 0, 0, std::string("holds no run to resume (no ") + kConfigFile + ")");
+  remove_stale_temp_files(s.dir);
   auto config = load_config(s.dir + "/" + kConfigFile);
   if (!config) return config.diagnostics();
   s.config = *config;

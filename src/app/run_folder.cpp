@@ -40,10 +40,20 @@ core::Result<bool> write(const std::string& path, const std::string& text) { ret
 
 }  // namespace
 
+void remove_stale_temp_files(const std::string& dir) {
+  for (const std::string sub : {"", "/best", "/hall_of_fame"}) {
+    std::error_code ec;
+    for (const auto& e : fs::directory_iterator(dir + sub, ec))
+      if (e.is_regular_file() && e.path().filename().string().find(".tmp.") != std::string::npos)
+        fs::remove(e.path(), ec);
+  }
+}
+
 core::Result<bool> create_run_folder(const std::string& dir) {
   std::error_code ec;
   if (fs::exists(dir, ec)) {
     if (!fs::is_directory(dir, ec)) return fail(dir, "exists and is not a folder");
+    remove_stale_temp_files(dir);  // a run killed before its config was written
     if (!fs::is_empty(dir, ec))
       return fail(dir, "is not empty: continue that run with 'adam evolve --resume " + dir +
                            "', or choose another folder with --out");

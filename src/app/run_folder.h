@@ -23,6 +23,10 @@ inline constexpr const char* kCheckpointFile = "checkpoint.bin";
 inline constexpr const char* kConfigFile = "config.toml";
 inline constexpr int kHallOfFame = 10;
 
+/// Removes the temp files (core::write_file_atomic's) that a run killed while writing
+/// left in `dir`, best/ and hall_of_fame/.
+void remove_stale_temp_files(const std::string& dir);
+
 /// Makes `dir` (and its parents) for a new run; refuses a folder that is not empty. The
 /// config is the first file a run writes, so a folder without one holds no run.
 core::Result<bool> create_run_folder(const std::string& dir);

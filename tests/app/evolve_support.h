@@ -85,4 +85,18 @@ inline std::map<std::string, std::string> comparable_files(const std::string& di
   return files;
 }
 
+/// The paths whose contents differ between two sets of files, for a short message.
+inline std::string differences(const std::map<std::string, std::string>& a,
+                               const std::map<std::string, std::string>& b) {
+  std::string out;
+  for (const auto& [path, text] : a) {
+    const auto it = b.find(path);
+    if (it == b.end()) out += "only in the first: " + path + "\n";
+    else if (it->second != text) out += "differs: " + path + "\n";
+  }
+  for (const auto& [path, text] : b)
+    if (!a.count(path)) out += "only in the second: " + path + "\n";
+  return out;
+}
+
 }  // namespace adam::testing

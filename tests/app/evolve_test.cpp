@@ -70,8 +70,8 @@ TEST_F(Evolve, SameSeedSameFilesForAnyNumberOfWorkers) {
   const auto two = comparable_files(run("w2", {"--workers", "2"}));
   const auto three = comparable_files(run("w3", {"--workers", "3"}));
   EXPECT_GT(one.size(), 12u);
-  EXPECT_EQ(one, two);
-  EXPECT_EQ(one, three);
+  EXPECT_EQ(differences(one, two), "");
+  EXPECT_EQ(differences(one, three), "");
   // the full states agree too, but for the measured times
   const auto state = [&](const std::string& name) {
     auto s = evo::Evolution::restore(read_file(tmp / (name + "/checkpoint.bin")))->state();
@@ -126,7 +126,7 @@ TEST_F(Evolve, KilledAndResumedEndsWithTheSameFiles) {
   kill(pid, SIGKILL);
   EXPECT_EQ(wait_adam(pid), 128 + SIGKILL);
   ASSERT_EQ(run_adam({"evolve", "--resume", dir, "--quiet"}, tmp / "resumed.log"), 0) << read_file(tmp / "resumed.log");
-  EXPECT_EQ(comparable_files(dir), reference);
+  EXPECT_EQ(differences(comparable_files(dir), reference), "");
   const auto j = nlohmann::json::parse(read_file(dir + "/run.json"));
   EXPECT_EQ(j["sessions"], 2);
 }
@@ -141,7 +141,7 @@ TEST_F(Evolve, InterruptSavesAndSaysHowToResume) {
   EXPECT_NE(log.find("adam evolve --resume " + dir), std::string::npos) << log;
   ASSERT_TRUE(evo::Evolution::restore(read_file(dir + "/checkpoint.bin")).ok());
   ASSERT_EQ(run_adam({"evolve", "--resume", dir, "--quiet"}, tmp / "resumed.log"), 0);
-  EXPECT_EQ(comparable_files(dir), comparable_files(run("ref")));
+  EXPECT_EQ(differences(comparable_files(dir), comparable_files(run("ref"))), "");
 }
 
 TEST_F(Evolve, CorruptCheckpointIsRefused) {

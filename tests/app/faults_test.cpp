@@ -66,7 +66,7 @@ TEST_F(Faults, KilledAtTwentyMomentsAndResumedEveryTimeEndsTheSame) {
                                                    : std::vector<std::string>{"evolve", tmp / "tiny.toml", "--out", dir,
                                                                               "--quiet"};
     ASSERT_EQ(run_adam(again, tmp / "again.log"), 0) << read_file(tmp / "again.log");
-    EXPECT_EQ(comparable_files(dir), reference);
+    EXPECT_EQ(differences(comparable_files(dir), reference), "");
   }
 }
 
@@ -87,7 +87,7 @@ TEST_F(Faults, AFullDiskStopsTheRunWithItsLastCheckpointIntact) {
   EXPECT_LT(saved->iteration(), 6);
   ASSERT_EQ(run_adam({"evolve", "--resume", tmp / "saved", "--quiet"}, tmp / "resume.log"), 0)
       << read_file(tmp / "resume.log");
-  EXPECT_EQ(comparable_files(tmp / "saved"), comparable_files(reference_run()));
+  EXPECT_EQ(differences(comparable_files(tmp / "saved"), comparable_files(reference_run())), "");
 }
 
 TEST_F(Faults, AFolderThatTurnsReadOnlyStopsTheRunCleanly) {

@@ -41,7 +41,7 @@ TEST_F(Mpi, AnyNumberOfRanksGivesTheSameRunAsOneProcess) {
     const std::string dir = tmp / ("mpi" + std::to_string(ranks));
     ASSERT_EQ(run_mpirun(ranks, {"evolve", tmp / "tiny.toml", "--out", dir, "--quiet"}, tmp / "mpi.log"), 0)
         << read_file(tmp / "mpi.log");
-    EXPECT_EQ(comparable_files(dir), reference);
+    EXPECT_EQ(differences(comparable_files(dir), reference), "");
     const auto j = nlohmann::json::parse(read_file(dir + "/run.json"));
     EXPECT_EQ(j["workers"].get<int>(), ranks > 1 ? ranks - 1 : 1);
   }
@@ -59,7 +59,7 @@ TEST_F(Mpi, ADeadRankStopsTheRunWithItsCheckpointIntact) {
   // resumed without MPI (and without the fault) it ends as a run that never failed
   ASSERT_EQ(run_adam({"evolve", "--resume", dir, "--quiet"}, tmp / "resume.log"), 0) << read_file(tmp / "resume.log");
   ASSERT_EQ(run_adam({"evolve", tmp / "tiny.toml", "--out", tmp / "ref", "--quiet"}, tmp / "ref.log"), 0);
-  EXPECT_EQ(comparable_files(dir), comparable_files(tmp / "ref"));
+  EXPECT_EQ(differences(comparable_files(dir), comparable_files(tmp / "ref")), "");
 }
 
 }  // namespace
