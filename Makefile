@@ -5,7 +5,7 @@ BUILD   ?= build
 SANITIZE_BUILD ?= build-sanitize
 FUZZ_BUILD   ?= build-fuzz
 FUZZ_SECONDS ?= 300
-FUZZ_TARGETS := script config
+FUZZ_TARGETS := script config checkpoint
 JOBS    ?= $(shell nproc)
 ADAM    := $(BUILD)/adam
 

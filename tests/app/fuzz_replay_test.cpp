@@ -7,6 +7,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "evo/checkpoint.h"
 #include "fuzz/checks.h"
 #include "test_support.h"
 
@@ -49,6 +50,21 @@ TEST(FuzzReplay, ChecksPassValidAndRejectedInputs) {
   EXPECT_EQ(check_script(reinterpret_cast<const std::uint8_t*>(good.data()), good.size()), "");
   const std::string bad = "robot r body { module a powered angle 1e999 }";
   EXPECT_EQ(check_script(reinterpret_cast<const std::uint8_t*>(bad.data()), bad.size()), "");
+}
+
+TEST(FuzzReplay, Checkpoint) {
+  int count = 0;
+  replay(testing::source_path("tests/data/fuzz/checkpoint"), "", &check_checkpoint, count);
+  EXPECT_GE(count, 1);
+}
+
+TEST(FuzzReplay, ASoundCheckpointRoundTrips) {
+  // the seed is a real checkpoint: it decodes, and a flipped byte is refused
+  std::string bytes = testing::read_file(testing::source_path("tests/data/fuzz/checkpoint/tiny_run.bin"));
+  ASSERT_TRUE(evo::decode_checkpoint(bytes).ok());
+  bytes[100] = static_cast<char>(bytes[100] ^ 1);
+  EXPECT_FALSE(evo::decode_checkpoint(bytes).ok());
+  EXPECT_EQ(check_checkpoint(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size()), "");
 }
 
 }  // namespace

@@ -3,6 +3,8 @@
 #include <string_view>
 
 #include "app/config.h"
+#include "evo/bytes.h"
+#include "evo/checkpoint.h"
 #include "script/script.h"
 
 namespace adam::fuzz {
@@ -38,6 +40,30 @@ std::string check_config(const std::uint8_t* data, std::size_t size) {
   if (!back) return "the written config does not read:\n" + core::format_all(back.diagnostics()) + written;
   if (app::write_config(*back) != written) return "the written config reads as another config:\n" + written;
   return {};
+}
+
+namespace {
+std::string check_checkpoint_bytes(const std::string& bytes) {
+  const auto state = evo::decode_checkpoint(bytes, "fuzz.bin");
+  if (!state) {
+    if (state.diagnostics().empty() || state.diagnostics()[0].message.rfind("cannot resume from this checkpoint: ", 0) != 0)
+      return "a refusal without its message";
+    return {};
+  }
+  const std::string again = evo::encode_checkpoint(*state);
+  if (again != bytes) return "a decoded checkpoint encodes to other bytes";
+  return {};
+}
+}  // namespace
+
+std::string check_checkpoint(const std::uint8_t* data, std::size_t size) {
+  std::string bytes(reinterpret_cast<const char*>(data), size);
+  if (std::string problem = check_checkpoint_bytes(bytes); !problem.empty()) return problem;
+  if (bytes.size() < 8) return {};
+  evo::ByteWriter sum;
+  sum.u64(evo::fnv1a64(std::string_view(bytes).substr(0, bytes.size() - 8)));
+  bytes.replace(bytes.size() - 8, 8, sum.bytes());
+  return check_checkpoint_bytes(bytes);
 }
 
 }  // namespace adam::fuzz

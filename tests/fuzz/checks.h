@@ -17,4 +17,9 @@ std::string check_script(const std::uint8_t* data, std::size_t size);
 /// that reads to the same config.
 std::string check_config(const std::uint8_t* data, std::size_t size);
 
+/// Any bytes, as they are and with their trailing checksum recomputed (so that the
+/// contents, not only the checksum, meet the decoder): a checkpoint is refused with a
+/// message or decoded to a state that encodes back to the same bytes.
+std::string check_checkpoint(const std::uint8_t* data, std::size_t size);
+
 }  // namespace adam::fuzz

@@ -2,7 +2,7 @@
 # Runs one fuzz target for a bounded time on a copy of its seed corpus.
 #   run.sh FUZZ_BUILD_DIR TARGET SECONDS
 # Seeds: examples/ and tests/data/ (the robots or configs there, and every input saved in
-# tests/data/fuzz/TARGET/). A crash leaves its input in FUZZ_BUILD_DIR/crashes/ and exits 1.
+# tests/data/fuzz/TARGET/, such as the checkpoint of a small run). A crash leaves its input in FUZZ_BUILD_DIR/crashes/ and exits 1.
 set -euo pipefail
 build=$1 target=$2 seconds=$3
 top=$(cd "$(dirname "$0")/../.." && pwd)
@@ -11,6 +11,7 @@ mkdir -p "$corpus" "$build/crashes"
 case $target in
   script) seeds=("$top"/examples/*.adam "$top"/tests/data/*.adam) ;;
   config) seeds=("$top"/examples/*.toml) ;;
+  checkpoint) seeds=() ;;
   *) echo "unknown fuzz target $target" >&2; exit 2 ;;
 esac
 for f in "${seeds[@]}" "$top"/tests/data/fuzz/"$target"/*; do
