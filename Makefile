@@ -41,9 +41,12 @@ build: deps
 	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release -DADAM_WARNINGS_AS_ERRORS=ON
 	cmake --build $(BUILD) -j $(JOBS)
 
+# the main job: a short co-evolution run, its report at the end (the previous demo run
+# in out/demo is replaced)
 demo: build
-	@for f in examples/*.adam; do $(ADAM) check $$f || exit 1; done
-	@for f in examples/*.adam; do echo "== adam fmt $$f"; $(ADAM) fmt $$f || exit 1; done
+	@rm -rf out/demo
+	$(ADAM) evolve examples/demo.toml --out out/demo
+	@echo "report: $(CURDIR)/out/demo/report/index.html"
 
 test: test-deps build fuzz-build
 	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS)
