@@ -39,7 +39,10 @@ evo::EvaluateOne sim_evaluator(const sim::Settings& settings) {
   const Fault fault = fault_from_environment();
   return [settings, fault](const robot::Robot& robot) {
     if (fault.kind != Fault::none && robot.modules.size() == fault.modules) {
-      if (fault.kind == Fault::crash) std::raise(SIGSEGV);
+      if (fault.kind == Fault::crash) {
+        std::signal(SIGSEGV, SIG_DFL);  // a plain crash, even where a sanitizer handles SIGSEGV
+        std::raise(SIGSEGV);
+      }
       while (true) ::pause();
     }
     const sim::EpisodeResult r = sim::simulate(robot, settings);

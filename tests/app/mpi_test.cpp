@@ -11,8 +11,19 @@ namespace {
 
 using namespace adam::testing;
 
-// mpirun as root needs these; --oversubscribe allows more ranks than cores
-const std::vector<std::string> kMpiEnv = {"OMPI_ALLOW_RUN_AS_ROOT=1", "OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1"};
+// mpirun as root needs the first two; --oversubscribe allows more ranks than cores.
+// Under the sanitizers, OpenMPI's own leaks are told apart by their whole stacks (its
+// libraries have no frame pointers for the fast unwinder) and components that stay loaded.
+std::vector<std::string> mpi_env() {
+  std::vector<std::string> env = {"OMPI_ALLOW_RUN_AS_ROOT=1", "OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1",
+                                  "OMPI_MCA_mca_base_component_disable_dlclose=1"};
+  for (const char* var : {"ASAN_OPTIONS", "LSAN_OPTIONS"}) {
+    const char* now = std::getenv(var);
+    env.push_back(std::string(var) + "=" + (now ? std::string(now) + ":" : "") + "fast_unwind_on_malloc=0");
+  }
+  return env;
+}
+const std::vector<std::string> kMpiEnv = mpi_env();
 
 int run_mpirun(int ranks, const std::vector<std::string>& args, const std::string& log,
                std::vector<std::string> env = kMpiEnv) {
@@ -55,7 +66,7 @@ TEST_F(Mpi, ADeadRankStopsTheRunWithItsCheckpointIntact) {
   const int code = run_mpirun(3, {"evolve", tmp / "tiny.toml", "--out", dir, "--quiet"}, tmp / "dies.log", env);
   EXPECT_NE(code, 0);
   const std::string log = read_file(tmp / "dies.log");
-  EXPECT_NE(log.find("signal 11"), std::string::npos) << log;
+  EXPECT_NE(log.find("signal 11"), std::string::npos) << log;  // mpirun names the rank and the signal
   // resumed without MPI (and without the fault) it ends as a run that never failed
   ASSERT_EQ(run_adam({"evolve", "--resume", dir, "--quiet"}, tmp / "resume.log"), 0) << read_file(tmp / "resume.log");
   ASSERT_EQ(run_adam({"evolve", tmp / "tiny.toml", "--out", tmp / "ref", "--quiet"}, tmp / "ref.log"), 0);
