@@ -41,6 +41,10 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
   auto* render_cmd = app.add_subcommand("render", "Draw a robot at rest into a PNG picture");
   add_render_options(*render_cmd, render);
 
+  ReportOptions report;
+  auto* report_cmd = app.add_subcommand("report", "Write the HTML report of a run into RUN_DIR/report/");
+  report_cmd->add_option("run_dir", report.run_dir, "Run folder of 'adam evolve'")->required();
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -52,6 +56,7 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
   if (sim_cmd->parsed()) return run_simulate(simulate, out, err);
   if (evo_cmd->parsed()) return run_evolve(evolve, out, err);
   if (render_cmd->parsed()) return run_render(render, out, err);
+  if (report_cmd->parsed()) return run_report(report, out, err);
   return kExitUsage;
 }
 

@@ -158,6 +158,7 @@ int run_evolve(const EvolveOptions& options, std::ostream& out, std::ostream& er
   }
   if (auto saved = save(true); !saved) return fail(err, saved.diagnostics());
   progress.finish();
+  if (const int reported = run_report({s.dir}, out, err); reported != kExitOk) return reported;
   const auto& best = run.best();
   out << "best robot: id " << best.id << ", " << core::format_fixed(best.fitness, 3) << " m in "
       << core::format_double(s.config.simulation.seconds) << " s (baselines: " << baseline_text << ")\n"

@@ -57,6 +57,12 @@ struct RenderOptions {
 };
 int run_render(const RenderOptions& options, std::ostream& out, std::ostream& err);
 
+struct ReportOptions {
+  std::string run_dir;  ///< a run folder of `adam evolve`
+};
+/// Writes RUN_DIR/report/index.html and its files; `adam evolve` calls it when a run ends.
+int run_report(const ReportOptions& options, std::ostream& out, std::ostream& err);
+
 /// Parses argv and runs the chosen command.
 int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& err);
 

@@ -1,0 +1,103 @@
+#include "report/svg.h"
+
+#include <cmath>
+#include <cstdio>
+
+namespace adam::report {
+
+namespace {
+
+const char* anchor_name(Anchor a) {
+  switch (a) {
+    case Anchor::start: return "start";
+    case Anchor::middle: return "middle";
+    case Anchor::end: return "end";
+  }
+  return "start";
+}
+
+std::string stroke_attributes(const Stroke& s) {
+  std::string out = " stroke=\"" + escape_xml(s.colour) + "\" stroke-width=\"" + svg_number(s.width) + "\"";
+  if (!s.dash.empty()) out += " stroke-dasharray=\"" + escape_xml(s.dash) + "\"";
+  return out;
+}
+
+}  // namespace
+
+std::string escape_xml(std::string_view text) {
+  std::string out;
+  out.reserve(text.size());
+  for (const char c : text) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      case '\'': out += "&apos;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
+
+std::string svg_number(double value) {
+  if (!std::isfinite(value)) return "0";
+  char buf[48];
+  std::snprintf(buf, sizeof buf, "%.2f", value);
+  std::string s = buf;
+  while (s.back() == '0') s.pop_back();
+  if (s.back() == '.') s.pop_back();
+  if (s == "-0") s = "0";
+  return s;
+}
+
+Svg::Svg(int width, int height, std::string_view title) : m_width(width), m_height(height), m_title(title) {}
+
+void Svg::rect(double x, double y, double w, double h, std::string_view fill, const Stroke* stroke) {
+  m_body += "<rect x=\"" + svg_number(x) + "\" y=\"" + svg_number(y) + "\" width=\"" + svg_number(w) +
+            "\" height=\"" + svg_number(h) + "\" fill=\"" + escape_xml(fill) + "\"" +
+            (stroke ? stroke_attributes(*stroke) : std::string()) + "/>\n";
+}
+
+void Svg::line(double x1, double y1, double x2, double y2, const Stroke& stroke) {
+  m_body += "<line x1=\"" + svg_number(x1) + "\" y1=\"" + svg_number(y1) + "\" x2=\"" + svg_number(x2) +
+            "\" y2=\"" + svg_number(y2) + "\"" + stroke_attributes(stroke) + "/>\n";
+}
+
+void Svg::polyline(const std::vector<Point>& points, const Stroke& stroke, std::string_view kind,
+                   std::string_view label) {
+  std::string coords;
+  for (const auto& p : points) {
+    if (!coords.empty()) coords += ' ';
+    coords += svg_number(p.x) + "," + svg_number(p.y);
+  }
+  m_body += "<polyline class=\"" + escape_xml(kind) + "\" data-label=\"" + escape_xml(label) + "\" points=\"" +
+            coords + "\" fill=\"none\"" + stroke_attributes(stroke) +
+            " stroke-linejoin=\"round\" stroke-linecap=\"round\"/>\n";
+}
+
+void Svg::circle(double cx, double cy, double r, std::string_view fill, const Stroke* stroke) {
+  m_body += "<circle cx=\"" + svg_number(cx) + "\" cy=\"" + svg_number(cy) + "\" r=\"" + svg_number(r) +
+            "\" fill=\"" + escape_xml(fill) + "\"" + (stroke ? stroke_attributes(*stroke) : std::string()) + "/>\n";
+}
+
+void Svg::text(double x, double y, std::string_view text, const TextStyle& style) {
+  m_body += "<text x=\"" + svg_number(x) + "\" y=\"" + svg_number(y) + "\" font-size=\"" + svg_number(style.size) +
+            "\" text-anchor=\"" + anchor_name(style.anchor) + "\" fill=\"" + escape_xml(style.colour) + "\"";
+  if (style.bold) m_body += " font-weight=\"600\"";
+  if (style.rotate != 0.0)
+    m_body += " transform=\"rotate(" + svg_number(style.rotate) + " " + svg_number(x) + " " + svg_number(y) + ")\"";
+  m_body += ">" + escape_xml(text) + "</text>\n";
+}
+
+std::string Svg::str() const {
+  const std::string w = std::to_string(m_width);
+  const std::string h = std::to_string(m_height);
+  // fonts the reader has: the plots load nothing
+  return "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + w + "\" height=\"" + h + "\" viewBox=\"0 0 " + w +
+         " " + h + "\" font-family=\"'Helvetica Neue', Helvetica, Arial, 'Liberation Sans', 'DejaVu Sans', sans-serif\">\n" +
+         "<title>" + escape_xml(m_title) + "</title>\n" + "<rect width=\"100%\" height=\"100%\" fill=\"#fff\"/>\n" +
+         m_body + "</svg>\n";
+}
+
+}  // namespace adam::report
