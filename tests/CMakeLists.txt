@@ -9,7 +9,7 @@ function(adam_test name)
   target_compile_definitions(${name} PRIVATE
     ADAM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     ADAM_BINARY="$<TARGET_FILE:adam>")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 ${ADAM_TEST_PROPERTIES})
 endfunction()
 
 set(ADAM_TEST_LIBS adam_core)
@@ -58,3 +58,23 @@ adam_test(evo_tests evo/config_test.cpp evo/random_robot_test.cpp evo/mutation_t
   evo/crossover_test.cpp evo/selection_test.cpp evo/offspring_test.cpp evo/evolution_test.cpp
   evo/process_pool_test.cpp evo/checkpoint_test.cpp evo/script_roundtrip_test.cpp
   evo/placement_test.cpp)
+
+# the report's pages and plots are read back with libxml2's XML parser
+find_package(LibXml2 REQUIRED)
+set(ADAM_TEST_LIBS adam_report LibXml2::LibXml2)
+adam_test(report_tests report/ticks_test.cpp report/format_test.cpp report/lineage_test.cpp report/plot_test.cpp
+  report/page_test.cpp)
+
+# `adam report` on a real run, made once by the report_run fixture: a small evolution
+# whose last step writes the report; the browser tests open it in headless Chromium
+set(ADAM_REPORT_RUN ${CMAKE_CURRENT_BINARY_DIR}/report_run)
+add_test(NAME report_run_setup
+  COMMAND sh -c "rm -rf \"$1\" && \"$2\" evolve \"$3\" --out \"$1\" -q > \"$1.log\" 2>&1"
+          sh ${ADAM_REPORT_RUN} $<TARGET_FILE:adam> ${PROJECT_SOURCE_DIR}/tests/data/report_run.toml)
+set_tests_properties(report_run_setup PROPERTIES FIXTURES_SETUP report_run TIMEOUT 120)
+set(ADAM_TEST_LIBS adam_app LibXml2::LibXml2 ${OpenCV_LIBS})
+set(ADAM_TEST_PROPERTIES FIXTURES_REQUIRED report_run)
+adam_test(report_command_tests app/report_command_test.cpp app/report_browser_test.cpp)
+unset(ADAM_TEST_PROPERTIES)
+target_compile_definitions(report_command_tests PRIVATE ADAM_REPORT_RUN="${ADAM_REPORT_RUN}")
+add_dependencies(report_command_tests adam)

@@ -19,7 +19,8 @@ const char* const kFrame = "#444";
 const char* const kGrid = "#e6e6e6";
 const char* const kLabel = "#333";
 const char* const kTimed = "#1f4e9c";
-const char* const kSettle = "#9aa7bd";
+const char* const kSettle = "#aab4c4";
+const char* const kStraight = "#555";
 const char* const kStart = "#2a9d55";
 const char* const kEnd = "#c0392b";
 
@@ -84,10 +85,10 @@ std::string draw_path_plot(const sim::Trajectory& trajectory, const PathPlot& pl
     for (const auto& p : pts) out.push_back({px(p.x), py(p.y)});
     return out;
   };
-  if (!settle.empty()) svg.polyline(to_px(settle), {kSettle, 1.5, "3 3"}, "series", "settling");
+  if (!settle.empty()) svg.polyline(to_px(settle), {kSettle, 1.5, ""}, "series", "settling");
   if (!timed.empty()) {
     const Point a = timed.front(), b = timed.back();
-    svg.line(px(a.x), py(a.y), px(b.x), py(b.y), {"#999", 1.0, "2 3"});
+    svg.line(px(a.x), py(a.y), px(b.x), py(b.y), {kStraight, 1.2, "1.5 3.5"});
     svg.polyline(to_px(timed), {kTimed, 2.0, ""}, "series", "timed phase");
     const Stroke ring{"#fff", 1.5, ""};
     svg.circle(px(a.x), py(a.y), 5.0, kStart, &ring);
@@ -99,18 +100,22 @@ std::string draw_path_plot(const sim::Trajectory& trajectory, const PathPlot& pl
   // 5. the legend
   double x = kLeft;
   const double y = 18.0;
-  svg.line(x, y - 4.0, x + 22.0, y - 4.0, {kSettle, 1.5, "3 3"});
-  svg.text(x + 27.0, y, "settling", {12.0, Anchor::start, kLabel});
-  x += 92.0;
-  svg.line(x, y - 4.0, x + 22.0, y - 4.0, {kTimed, 2.0, ""});
-  svg.text(x + 27.0, y, "timed phase", {12.0, Anchor::start, kLabel});
-  x += 112.0;
-  const Stroke ring{"#fff", 1.0, ""};
-  svg.circle(x + 5.0, y - 4.0, 5.0, kStart, &ring);
-  svg.text(x + 14.0, y, "start", {12.0, Anchor::start, kLabel});
-  x += 56.0;
-  svg.circle(x + 5.0, y - 4.0, 5.0, kEnd, &ring);
-  svg.text(x + 14.0, y, "end", {12.0, Anchor::start, kLabel});
+  const auto entry = [&](const Stroke& stroke, const std::string& label, double width) {
+    svg.line(x, y - 4.0, x + 22.0, y - 4.0, stroke);
+    svg.text(x + 27.0, y, label, {12.0, Anchor::start, kLabel});
+    x += width;
+  };
+  const auto dot = [&](const char* colour, const std::string& label, double width) {
+    const Stroke ring{"#fff", 1.0, ""};
+    svg.circle(x + 5.0, y - 4.0, 5.0, colour, &ring);
+    svg.text(x + 14.0, y, label, {12.0, Anchor::start, kLabel});
+    x += width;
+  };
+  entry({kSettle, 1.5, ""}, "settling", 86.0);
+  entry({kTimed, 2.0, ""}, "timed phase", 108.0);
+  entry({kStraight, 1.2, "1.5 3.5"}, "distance", 90.0);
+  dot(kStart, "start", 54.0);
+  dot(kEnd, "end", 40.0);
   return svg.str();
 }
 
