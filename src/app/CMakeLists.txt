@@ -15,6 +15,7 @@ add_library(adam_app STATIC
   progress.cpp
   report_files.cpp
   report_media.cpp
+  report_templates.cpp
   run_folder.cpp
   scene.cpp
   shader_files.cpp

@@ -20,187 +20,204 @@ namespace {
 inline constexpr int kFameShown = 5;
 inline constexpr std::size_t kFailuresShown = 20;
 
-struct Made {
-  std::string index;          ///< path of index.html
-  double movie_seconds = 0.0;
-  core::Diagnostics notes;
-};
+using Done = core::Result<bool>;
 
 std::string id6(std::uint64_t id) {
   std::string s = std::to_string(id);
   return std::string(s.size() < 6 ? 6 - s.size() : 0, '0') + s;
 }
 
-core::Result<report::Picture> write_plot(const ReportStage& stage, const std::string& name, const report::Plot& plot,
-                                         const std::string& alt) {
-  const std::string src = "plots/" + name + ".svg";
-  if (auto w = stage.write(src, plot.svg); !w) return w.diagnostics();
-  return report::Picture{src, plot.width, plot.height, alt};
-}
+// fills a ReportData section by section, writing each file into the staged folder
+class ReportBuilder {
+ public:
+  ReportBuilder(const RunFolder& folder, const ReportStage& stage)
+      : m_f(folder), m_run(folder.run), m_stage(stage), m_geometry(folder.config.evolution.geometry),
+        m_distance_note(" m: the distance covered in " + core::format_double(folder.config.simulation.seconds) +
+                        " s") {
+    m_data.run = folder.facts;
+    m_data.settings = folder.config.simulation;
+    m_data.stylesheet = "style.css";
+    m_data.generated = utc_now();
+    m_data.generator = std::string("adam ") + ADAM_VERSION;
+  }
 
-core::Result<report::Picture> write_still(const ReportStage& stage, StillCamera& camera, const std::string& name,
-                                          const robot::Robot& robot, const robot::Geometry& geometry,
-                                          const std::string& alt) {
-  auto png = camera.png(robot, geometry);
-  if (!png) return png.diagnostics();
-  const std::string src = "stills/" + name + ".png";
-  if (auto w = stage.write(src, *png); !w) return w.diagnostics();
-  return report::Picture{src, kStillWidth, kStillHeight, alt};
-}
+  // the best robot: a new episode, its movie and filmstrip, path, script and stats
+  Done best() {
+    const evo::Individual& best = m_run.best();
+    report::BestRobot& b = m_data.best;
+    b.id = best.id;
+    b.fitness = best.fitness;
+    b.iteration_found = best.born;
+    for (const auto& found : m_run.bests())
+      if (found.id == best.id) b.iteration_found = found.iteration;
+    auto film = film_robot(best.robot, m_f.config.simulation, m_stage.folder());
+    if (!film) return film.diagnostics();
+    b.movie = film->movie;
+    b.movie_type = film->movie_type;
+    b.poster = film->poster;
+    b.filmstrip = film->filmstrip;
+    b.episode = film->episode;
+    m_movie_seconds = static_cast<double>(film->trajectory.frames.size()) / film->trajectory.fps;
+    m_notes = film->notes;
+    if (film->episode.fitness != best.fitness)
+      m_notes.push_back({core::Severity::warning, m_f.dir, 0, 0,
+                         "the new simulation of robot " + std::to_string(best.id) + " covered " +
+                             core::format_double(film->episode.fitness) + " m, the run measured " +
+                             core::format_double(best.fitness) + " m"});
+    if (auto p = plot("path", report::com_path_plot(film->trajectory), "Top-down path of the best robot's centre of mass",
+                      b.path_plot);
+        !p)
+      return p;
+    b.script_file = "robots/best_" + std::to_string(best.id) + ".adam";
+    b.script_text = robot_script(best.robot, "best_" + std::to_string(best.id),
+                                 {"fitness " + core::format_double(best.fitness) + m_distance_note,
+                                  "id " + std::to_string(best.id) + ", born in iteration " + std::to_string(best.born) +
+                                      " by " + std::string(evo::operator_name(best.op)),
+                                  "seed " + std::to_string(m_run.state().seed)});
+    b.stats = robot::compute_stats(best.robot, robot::assemble(best.robot, m_geometry), m_geometry);
+    return m_stage.write(b.script_file, b.script_text);
+  }
 
-// the whole report into a staged folder, then in place
+  // the hand-made robots with the distances the run measured, and the run's five best
+  Done robots() {
+    auto camera = StillCamera::create();
+    if (!camera) return camera.diagnostics();
+    auto baselines = load_baselines(m_geometry);
+    if (!baselines) return baselines.diagnostics();
+    for (const auto& base : *baselines) {
+      report::BaselineCard card;
+      card.name = base.name;
+      card.modules = static_cast<int>(base.robot.modules.size());
+      for (const auto& measured : m_f.baselines)
+        if (measured.name == base.name) {
+          card.distance = measured.fitness;
+          card.failure = measured.failure;
+        }
+      if (auto s = still(*camera, base.name, base.robot, "the " + base.name + " baseline at rest", card.still); !s)
+        return s;
+      card.script_file = "robots/" + base.name + ".adam";
+      if (auto w = m_stage.write(card.script_file, base.script); !w) return w;
+      m_data.baselines.push_back(card);
+    }
+
+    const auto ranking = m_run.ranking();
+    const int shown = std::min<int>(kFameShown, static_cast<int>(ranking.order.size()));
+    for (int r = 0; r < shown; ++r) {
+      const auto& ind = m_run.population()[static_cast<std::size_t>(ranking.order[static_cast<std::size_t>(r)])];
+      report::FameCard card;
+      card.rank = r + 1;
+      card.id = ind.id;
+      card.fitness = ind.fitness;
+      card.born = ind.born;
+      card.made_by = std::string(evo::operator_name(ind.op));
+      card.modules = static_cast<int>(ind.robot.modules.size());
+      const std::string rank = std::to_string(r + 1);
+      if (auto s = still(*camera, "fame_" + rank, ind.robot, "robot " + std::to_string(ind.id) + " at rest", card.still);
+          !s)
+        return s;
+      card.script_file = "robots/fame_" + rank + "_id" + id6(ind.id) + ".adam";
+      const std::string text = robot_script(
+          ind.robot, "fame_" + std::to_string(ind.id),
+          {"rank " + rank + " of the final population", "fitness " + core::format_double(ind.fitness) + m_distance_note,
+           "id " + std::to_string(ind.id) + ", born in iteration " + std::to_string(ind.born) + " by " + card.made_by});
+      if (auto w = m_stage.write(card.script_file, text); !w) return w;
+      m_data.hall_of_fame.push_back(card);
+    }
+    return true;
+  }
+
+  // the run's progress and the lineage of the best
+  Done progress() {
+    const auto& log = m_run.log();
+    std::vector<report::BaselineLine> lines;
+    for (const auto& b : m_data.baselines) lines.push_back({b.name, b.distance});
+    m_data.lineage = report::mother_line(m_run.ancestry(m_data.best.id), m_data.best.id);
+    for (auto done :
+         {plot("fitness", report::fitness_plot(log, lines), "Fitness per iteration", m_data.fitness_plot),
+          plot("modules", report::modules_plot(log), "Mean modules per robot", m_data.modules_plot),
+          plot("diversity", report::diversity_plot(log, m_run.config().population), "Distinct bodies",
+               m_data.diversity_plot),
+          plot("lineage", report::lineage_plot(m_data.lineage), "Fitness along the lineage", m_data.lineage_plot)})
+      if (!done) return done;
+    return true;
+  }
+
+  // the run's own files, for download, and the first failures
+  Done files() {
+    const auto& failures = m_run.failures();
+    m_data.failures_total = static_cast<int>(failures.size());
+    for (std::size_t i = 0; i < failures.size() && i < kFailuresShown; ++i)
+      m_data.failures.push_back({failures[i].iteration, failures[i].id, failures[i].reason});
+    const std::vector<std::pair<std::string, std::string>> files = {{"data/config.toml", m_f.config_text},
+                                                                    {"data/run.json", m_f.run_json},
+                                                                    {"data/log.csv", log_csv(m_run.log())},
+                                                                    {"data/failures.csv", failures_csv(failures)}};
+    for (const auto& [name, text] : files) {
+      if (auto w = m_stage.write(name, text); !w) return w;
+      m_data.downloads.push_back({name, name.substr(name.find('/') + 1)});
+    }
+    m_data.downloads.push_back({m_data.best.movie, m_data.best.movie});
+    return true;
+  }
+
+  // the page and its stylesheet
+  Done page() {
+    auto html = report::render_page(template_text("report.html"), m_data);
+    if (!html) return html.diagnostics();
+    if (auto w = m_stage.write("style.css", std::string(template_text("style.css"))); !w) return w;
+    return m_stage.write("index.html", *html);
+  }
+
+  double movie_seconds() const { return m_movie_seconds; }
+  const core::Diagnostics& notes() const { return m_notes; }
+
+ private:
+  Done plot(const std::string& name, const report::Plot& p, const std::string& alt, report::Picture& into) {
+    into = {"plots/" + name + ".svg", p.width, p.height, alt};
+    return m_stage.write(into.src, p.svg);
+  }
+
+  Done still(StillCamera& camera, const std::string& name, const robot::Robot& robot, const std::string& alt,
+             report::Picture& into) {
+    auto png = camera.png(robot, m_geometry);
+    if (!png) return png.diagnostics();
+    into = {"stills/" + name + ".png", kStillWidth, kStillHeight, alt};
+    return m_stage.write(into.src, *png);
+  }
+
+  const RunFolder& m_f;
+  const evo::Evolution& m_run;
+  const ReportStage& m_stage;
+  const robot::Geometry m_geometry;
+  const std::string m_distance_note;
+  report::ReportData m_data;
+  double m_movie_seconds = 0.0;
+  core::Diagnostics m_notes;
+};
+
+struct Made {
+  std::string index;  ///< path of index.html
+  double movie_seconds = 0.0;
+  core::Diagnostics notes;
+};
+
+// the whole report into a staged folder, then in place of the old one
 core::Result<Made> make_report(const std::string& dir) {
   auto folder = read_run_folder(dir);
   if (!folder) return folder.diagnostics();
-  const RunFolder& f = *folder;
-  const evo::Evolution& run = f.run;
-  const robot::Geometry geometry = f.config.evolution.geometry;
-  const std::string distance_note = " m: the distance covered in " + core::format_double(f.config.simulation.seconds) + " s";
-  auto staged = ReportStage::open(dir);
-  if (!staged) return staged.diagnostics();
-  ReportStage& stage = *staged;
-
-  report::ReportData data;
-  data.run = f.facts;
-  data.settings = f.config.simulation;
-  data.stylesheet = "style.css";
-  data.generated = utc_now();
-  data.generator = std::string("adam ") + ADAM_VERSION;
-  Made made;
-
-  // 1. the best robot: a new episode, its movie and filmstrip, path, script and stats
-  const evo::Individual& best = run.best();
-  report::BestRobot& b = data.best;
-  b.id = best.id;
-  b.fitness = best.fitness;
-  b.iteration_found = best.born;
-  for (const auto& nb : run.bests())
-    if (nb.id == best.id) b.iteration_found = nb.iteration;
-  auto film = film_robot(best.robot, f.config.simulation, stage.folder());
-  if (!film) return film.diagnostics();
-  b.movie = film->movie;
-  b.movie_type = film->movie_type;
-  b.poster = film->poster;
-  b.filmstrip = film->filmstrip;
-  b.episode = film->episode;
-  made.movie_seconds = static_cast<double>(film->trajectory.frames.size()) / film->trajectory.fps;
-  made.notes = film->notes;
-  if (film->episode.fitness != best.fitness)
-    made.notes.push_back({core::Severity::warning, dir, 0, 0,
-                          "the new simulation of robot " + std::to_string(best.id) + " covered " +
-                              core::format_double(film->episode.fitness) + " m, the run measured " +
-                              core::format_double(best.fitness) + " m"});
-  auto path = write_plot(stage, "path", report::com_path_plot(film->trajectory),
-                         "Top-down path of the best robot's centre of mass");
-  if (!path) return path.diagnostics();
-  b.path_plot = *path;
-  b.script_file = "robots/best_" + std::to_string(best.id) + ".adam";
-  b.script_text = robot_script(best.robot, "best_" + std::to_string(best.id),
-                               {"fitness " + core::format_double(best.fitness) + distance_note,
-                                "id " + std::to_string(best.id) + ", born in iteration " + std::to_string(best.born) +
-                                    " by " + std::string(evo::operator_name(best.op)),
-                                "seed " + std::to_string(run.state().seed)});
-  if (auto w = stage.write(b.script_file, b.script_text); !w) return w.diagnostics();
-  b.stats = robot::compute_stats(best.robot, robot::assemble(best.robot, geometry), geometry);
-
-  // 2. the baselines and the hall of fame, each with a still
-  auto camera = StillCamera::create();
-  if (!camera) return camera.diagnostics();
-  auto baselines = load_baselines(geometry);
-  if (!baselines) return baselines.diagnostics();
-  std::vector<report::BaselineLine> lines;
-  for (const auto& base : *baselines) {
-    report::BaselineCard card;
-    card.name = base.name;
-    card.modules = static_cast<int>(base.robot.modules.size());
-    for (const auto& measured : f.baselines)
-      if (measured.name == base.name) {
-        card.distance = measured.fitness;
-        card.failure = measured.failure;
-      }
-    auto still = write_still(stage, *camera, base.name, base.robot, geometry, "the " + base.name + " baseline at rest");
-    if (!still) return still.diagnostics();
-    card.still = *still;
-    card.script_file = "robots/" + base.name + ".adam";
-    if (auto w = stage.write(card.script_file, base.script); !w) return w.diagnostics();
-    lines.push_back({card.name, card.distance});
-    data.baselines.push_back(card);
-  }
-  const auto ranking = run.ranking();
-  const int fame = std::min<int>(kFameShown, static_cast<int>(ranking.order.size()));
-  for (int r = 0; r < fame; ++r) {
-    const auto& ind = run.population()[static_cast<std::size_t>(ranking.order[static_cast<std::size_t>(r)])];
-    report::FameCard card;
-    card.rank = r + 1;
-    card.id = ind.id;
-    card.fitness = ind.fitness;
-    card.born = ind.born;
-    card.made_by = std::string(evo::operator_name(ind.op));
-    card.modules = static_cast<int>(ind.robot.modules.size());
-    auto still = write_still(stage, *camera, "fame_" + std::to_string(r + 1), ind.robot, geometry,
-                             "robot " + std::to_string(ind.id) + " at rest");
-    if (!still) return still.diagnostics();
-    card.still = *still;
-    card.script_file = "robots/fame_" + std::to_string(r + 1) + "_id" + id6(ind.id) + ".adam";
-    const std::string text = robot_script(
-        ind.robot, "fame_" + std::to_string(ind.id),
-        {"rank " + std::to_string(r + 1) + " of the final population",
-         "fitness " + core::format_double(ind.fitness) + distance_note,
-         "id " + std::to_string(ind.id) + ", born in iteration " + std::to_string(ind.born) + " by " + card.made_by});
-    if (auto w = stage.write(card.script_file, text); !w) return w.diagnostics();
-    data.hall_of_fame.push_back(card);
-  }
-
-  // 3. the plots of the run and of the lineage
-  const auto& log = run.log();
-  const auto plot = [&](const std::string& name, const report::Plot& p, const std::string& alt,
-                        report::Picture& into) -> core::Result<bool> {
-    auto written = write_plot(stage, name, p, alt);
-    if (!written) return written.diagnostics();
-    into = *written;
-    return true;
-  };
-  data.lineage = report::mother_line(run.ancestry(best.id), best.id);
-  for (auto r : {plot("fitness", report::fitness_plot(log, lines), "Fitness per iteration", data.fitness_plot),
-                 plot("modules", report::modules_plot(log), "Mean modules per robot", data.modules_plot),
-                 plot("diversity", report::diversity_plot(log, run.config().population), "Distinct bodies",
-                      data.diversity_plot),
-                 plot("lineage", report::lineage_plot(data.lineage), "Fitness along the lineage", data.lineage_plot)})
-    if (!r) return r.diagnostics();
-
-  // 4. the run's own files, for download
-  const auto& failures = run.failures();
-  data.failures_total = static_cast<int>(failures.size());
-  for (std::size_t i = 0; i < failures.size() && i < kFailuresShown; ++i)
-    data.failures.push_back({failures[i].iteration, failures[i].id, failures[i].reason});
-  const std::vector<std::pair<std::string, std::string>> files = {{"data/config.toml", f.config_text},
-                                                                  {"data/run.json", f.run_json},
-                                                                  {"data/log.csv", log_csv(log)},
-                                                                  {"data/failures.csv", failures_csv(failures)}};
-  for (const auto& [name, text] : files) {
-    if (auto w = stage.write(name, text); !w) return w.diagnostics();
-    data.downloads.push_back({name, name.substr(name.find('/') + 1)});
-  }
-  data.downloads.push_back({b.movie, b.movie});
-
-  // 5. the page and its stylesheet, then the folder in place
-  auto html = report::render_page(template_text("report.html"), data);
-  if (!html) return html.diagnostics();
-  if (auto w = stage.write("style.css", std::string(template_text("style.css"))); !w) return w.diagnostics();
-  if (auto w = stage.write("index.html", *html); !w) return w.diagnostics();
-  auto index = stage.commit();
+  auto stage = ReportStage::open(dir);
+  if (!stage) return stage.diagnostics();
+  ReportBuilder builder(*folder, *stage);
+  for (Done (ReportBuilder::*step)() :
+       {&ReportBuilder::best, &ReportBuilder::robots, &ReportBuilder::progress, &ReportBuilder::files,
+        &ReportBuilder::page})
+    if (auto done = (builder.*step)(); !done) return done.diagnostics();
+  auto index = stage->commit();
   if (!index) return index.diagnostics();
-  made.index = *index;
-  return made;
+  return Made{*index, builder.movie_seconds(), builder.notes()};
 }
 
 }  // namespace
-
-std::string_view template_text(std::string_view name) {
-  for (const auto& t : embedded_templates())
-    if (t.name == name) return t.text;
-  return {};
-}
 
 int run_report(const ReportOptions& options, std::ostream& out, std::ostream& err) {
   const auto start = std::chrono::steady_clock::now();

@@ -43,7 +43,7 @@ void legend(Svg& svg, const LineChart& chart, double plot_width) {
   double x = kLeft;
   double y = 16.0;
   for (const auto& e : entries) {
-    const double w = 30.0 + 6.2 * static_cast<double>(e.label.size()) + 20.0;  // sample + text + gap
+    const double w = 30.0 + text_width(e.label, 12.0) + 22.0;  // sample + text + gap
     if (x > kLeft && x + w > kLeft + plot_width) {
       x = kLeft;
       y += 17.0;

@@ -100,22 +100,22 @@ std::string draw_path_plot(const sim::Trajectory& trajectory, const PathPlot& pl
   // 5. the legend
   double x = kLeft;
   const double y = 18.0;
-  const auto entry = [&](const Stroke& stroke, const std::string& label, double width) {
+  const auto entry = [&](const Stroke& stroke, const std::string& label) {
     svg.line(x, y - 4.0, x + 22.0, y - 4.0, stroke);
     svg.text(x + 27.0, y, label, {12.0, Anchor::start, kLabel});
-    x += width;
+    x += 27.0 + text_width(label, 12.0) + 16.0;
   };
-  const auto dot = [&](const char* colour, const std::string& label, double width) {
+  const auto dot = [&](const char* colour, const std::string& label) {
     const Stroke ring{"#fff", 1.0, ""};
     svg.circle(x + 5.0, y - 4.0, 5.0, colour, &ring);
     svg.text(x + 14.0, y, label, {12.0, Anchor::start, kLabel});
-    x += width;
+    x += 14.0 + text_width(label, 12.0) + 16.0;
   };
-  entry({kSettle, 1.5, ""}, "settling", 86.0);
-  entry({kTimed, 2.0, ""}, "timed phase", 108.0);
-  entry({kStraight, 1.2, "1.5 3.5"}, "distance", 90.0);
-  dot(kStart, "start", 54.0);
-  dot(kEnd, "end", 40.0);
+  entry({kSettle, 1.5, ""}, "settling");
+  entry({kTimed, 2.0, ""}, "timed phase");
+  entry({kStraight, 1.2, "1.5 3.5"}, "distance");
+  dot(kStart, "start");
+  dot(kEnd, "end");
   return svg.str();
 }
 

@@ -40,6 +40,25 @@ std::string escape_xml(std::string_view text) {
   return out;
 }
 
+double text_width(std::string_view text, double size) {
+  double em = 0.0;
+  for (const char c : text) {
+    const auto u = static_cast<unsigned char>(c);
+    if (u >= 0x80) {
+      if ((u & 0xC0) == 0x80) continue;  // a UTF-8 continuation byte: the letter is counted once
+      em += 0.6;
+    } else if (std::string_view("iljtfr.,;:'|!() ").find(c) != std::string_view::npos)
+      em += 0.3;
+    else if (c == 'm' || c == 'w' || c == 'M' || c == 'W')
+      em += 0.85;
+    else if (c >= 'A' && c <= 'Z')
+      em += 0.68;
+    else
+      em += 0.56;
+  }
+  return em * size;
+}
+
 std::string svg_number(double value) {
   if (!std::isfinite(value)) return "0";
   char buf[48];

@@ -20,6 +20,10 @@ std::string escape_xml(std::string_view text);
 /// A number as an SVG coordinate: two decimals at most, no trailing zeros ("12.5").
 std::string svg_number(double value);
 
+/// About how wide `text` is at `size` px in the plots' sans-serif fonts (Helvetica's
+/// widths by class of letter), for laying out legends.
+double text_width(std::string_view text, double size);
+
 struct Stroke {
   std::string colour = "#000";
   double width = 1.0;        ///< px

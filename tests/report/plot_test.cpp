@@ -64,6 +64,15 @@ TEST(Svg, NumbersAreShortAndFinite) {
   EXPECT_EQ(svg_number(std::nan("")), "0");
 }
 
+TEST(Svg, TextWidthsFollowTheLetters) {
+  EXPECT_DOUBLE_EQ(text_width("", 12.0), 0.0);
+  EXPECT_LT(text_width("iiii", 12.0), text_width("mmmm", 12.0));
+  EXPECT_DOUBLE_EQ(text_width("ab", 24.0), 2.0 * text_width("ab", 12.0));
+  EXPECT_DOUBLE_EQ(text_width("\u00d7", 12.0), text_width("x", 12.0) + 0.04 * 12.0) << "one letter, not two bytes";
+  // "caterpillar 0.339 m" is about 99 px wide at 12 px in Helvetica
+  EXPECT_NEAR(text_width("caterpillar 0.339 m", 12.0), 99.0, 10.0);
+}
+
 TEST(FitnessPlot, DrawsEverySeriesPointAndTheBaselines) {
   const auto log = log_of(12);
   const Plot plot = fitness_plot(log, {{"caterpillar", 0.339}, {"quadruped", 0.373}});
