@@ -12,7 +12,9 @@ ADAM    := $(BUILD)/adam
 # Debian packages needed to build and run; the tests need a few more
 PACKAGES      := cmake make g++ pkg-config libeigen3-dev libcli11-dev libtomlplusplus-dev \
                  nlohmann-json3-dev libode-dev libosmesa6-dev libopencv-dev libpng-dev ffmpeg \
-                 libkainjow-mustache-dev libgtest-dev libbenchmark-dev libxml2-dev
+                 libkainjow-mustache-dev libgtest-dev libbenchmark-dev
+# the tests read reports back with libxml2, and every build configures the tests
+PACKAGES      += libxml2-dev
 TEST_PACKAGES := $(PACKAGES) chromium clang-14 libclang-rt-14-dev
 
 # installs what `dpkg -s` does not know, in one apt-get call (sudo when not root)
