@@ -13,9 +13,11 @@ ADAM    := $(BUILD)/adam
 PACKAGES      := cmake make g++ pkg-config libeigen3-dev libcli11-dev libtomlplusplus-dev \
                  nlohmann-json3-dev libode-dev libosmesa6-dev libopencv-dev libpng-dev ffmpeg \
                  libkainjow-mustache-dev libgtest-dev libbenchmark-dev
+TEST_PACKAGES := $(PACKAGES) chromium clang-14 libclang-rt-14-dev
+
 # the tests read reports back with libxml2, and every build configures the tests
 PACKAGES      += libxml2-dev
-TEST_PACKAGES := $(PACKAGES) chromium clang-14 libclang-rt-14-dev
+TEST_PACKAGES += libxml2-dev
 
 # installs what `dpkg -s` does not know, in one apt-get call (sudo when not root)
 define install_missing
