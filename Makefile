@@ -15,6 +15,10 @@ PACKAGES      := cmake make g++ pkg-config libeigen3-dev libcli11-dev libtomlplu
                  libkainjow-mustache-dev libopenmpi-dev openmpi-bin libgtest-dev libbenchmark-dev
 TEST_PACKAGES := $(PACKAGES) chromium clang-14 libclang-rt-14-dev
 
+# the tests read reports back with libxml2, and every build configures the tests
+PACKAGES      += libxml2-dev
+TEST_PACKAGES += libxml2-dev
+
 # installs what `dpkg -s` does not know, in one apt-get call (sudo when not root)
 define install_missing
 	@missing=""; \
