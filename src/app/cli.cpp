@@ -35,6 +35,7 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
   evo_cmd->add_option("--workers", evolve.workers, "Evaluation processes (default: the config's; 0 = one per core)")
       ->check(CLI::Range(0, 256));
   evo_cmd->add_flag("-q,--quiet", evolve.quiet, "No progress output");
+  evo_cmd->add_flag("--no-report", evolve.no_report, "Do not write the report at the end (adam report RUN_DIR makes it)");
   evo_cmd->add_flag("--mpi", evolve.mpi,
                     "Evaluate on MPI ranks (rank 0 runs the evolution); automatic under mpirun or srun");
   resume->excludes("config")->excludes("--out");

@@ -157,7 +157,8 @@ int evolve(Setup& s, evo::Evaluator& pool, int workers, const EvolveOptions& opt
     return kExitInvalid;
   }
   progress.finish();
-  if (const int reported = run_report({s.dir}, out, err); reported != kExitOk) return reported;
+  if (!options.no_report)
+    if (const int reported = run_report({s.dir}, out, err); reported != kExitOk) return reported;
   const auto& best = run.best();
   out << "best robot: id " << best.id << ", " << core::format_fixed(best.fitness, 3) << " m in "
       << core::format_double(s.config.simulation.seconds) << " s (baselines: " << baseline_text << ")\n"

@@ -46,6 +46,7 @@ struct EvolveOptions {
   std::optional<int> workers;   ///< overrides evolution.workers
   bool quiet = false;
   bool mpi = false;             ///< spread over MPI ranks even if no MPI launcher is seen
+  bool no_report = false;       ///< skip the report at the end (adam report makes it later)
 };
 int run_evolve(const EvolveOptions& options, std::ostream& out, std::ostream& err);
 

@@ -26,7 +26,7 @@ class Evolve : public ::testing::Test {
   // a finished tiny run in `name`
   std::string run(const std::string& name, std::vector<std::string> extra = {}) {
     const std::string dir = tmp / name;
-    std::vector<std::string> args = {"evolve", config(), "--out", dir, "--quiet"};
+    std::vector<std::string> args = {"evolve", config(), "--out", dir, "--quiet", "--no-report"};
     args.insert(args.end(), extra.begin(), extra.end());
     EXPECT_EQ(run_adam(args, tmp / (name + ".log")), 0) << read_file(tmp / (name + ".log"));
     return dir;
@@ -84,7 +84,7 @@ TEST_F(Evolve, SameSeedSameFilesForAnyNumberOfWorkers) {
 TEST_F(Evolve, RefusesToOverwriteARun) {
   const std::string dir = run("a");
   const std::string before = read_file(dir + "/log.csv");
-  const int code = run_adam({"evolve", config(), "--out", dir, "--quiet"}, tmp / "again.log");
+  const int code = run_adam({"evolve", config(), "--out", dir, "--quiet", "--no-report"}, tmp / "again.log");
   EXPECT_EQ(code, 1);
   EXPECT_NE(read_file(tmp / "again.log").find("is not empty: continue that run with 'adam evolve --resume"),
             std::string::npos)
@@ -121,11 +121,11 @@ bool wait_for_rows(const std::string& dir, int rows, pid_t pid) {
 TEST_F(Evolve, KilledAndResumedEndsWithTheSameFiles) {
   const auto reference = comparable_files(run("ref"));
   const std::string dir = tmp / "killed";
-  const pid_t pid = start_adam({"evolve", config(), "--out", dir, "--quiet"}, tmp / "killed.log");
+  const pid_t pid = start_adam({"evolve", config(), "--out", dir, "--quiet", "--no-report"}, tmp / "killed.log");
   ASSERT_TRUE(wait_for_rows(dir, 3, pid));
   kill(pid, SIGKILL);
   EXPECT_EQ(wait_adam(pid), 128 + SIGKILL);
-  ASSERT_EQ(run_adam({"evolve", "--resume", dir, "--quiet"}, tmp / "resumed.log"), 0) << read_file(tmp / "resumed.log");
+  ASSERT_EQ(run_adam({"evolve", "--resume", dir, "--quiet", "--no-report"}, tmp / "resumed.log"), 0) << read_file(tmp / "resumed.log");
   EXPECT_EQ(differences(comparable_files(dir), reference), "");
   const auto j = nlohmann::json::parse(read_file(dir + "/run.json"));
   EXPECT_EQ(j["sessions"], 2);
@@ -140,7 +140,7 @@ TEST_F(Evolve, InterruptSavesAndSaysHowToResume) {
   const std::string log = read_file(tmp / "int.log");
   EXPECT_NE(log.find("adam evolve --resume " + dir), std::string::npos) << log;
   ASSERT_TRUE(evo::Evolution::restore(read_file(dir + "/checkpoint.bin")).ok());
-  ASSERT_EQ(run_adam({"evolve", "--resume", dir, "--quiet"}, tmp / "resumed.log"), 0);
+  ASSERT_EQ(run_adam({"evolve", "--resume", dir, "--quiet", "--no-report"}, tmp / "resumed.log"), 0);
   EXPECT_EQ(differences(comparable_files(dir), comparable_files(run("ref"))), "");
 }
 
@@ -165,7 +165,7 @@ TEST_F(Evolve, CrashingAndHangingWorkersAreScoredZeroAndTheRunGoesOn) {
     cfg.replace(cfg.find("workers = 2"), 11, "workers = 2\nworker_time_limit = 0.5");
     write_file(tmp / "fault.toml", cfg);
     const std::string dir = tmp / (std::string("fault_") + fault[0]);
-    const int code = run_adam({"evolve", tmp / "fault.toml", "--out", dir, "--quiet"}, tmp / "fault.log",
+    const int code = run_adam({"evolve", tmp / "fault.toml", "--out", dir, "--quiet", "--no-report"}, tmp / "fault.log",
                               {std::string("ADAM_TEST_FAULT=") + fault});
     ASSERT_EQ(code, 0) << read_file(tmp / "fault.log");
     const std::string failures = read_file(dir + "/failures.csv");

@@ -23,7 +23,7 @@ class Faults : public ::testing::Test {
   std::string reference_run() {
     const std::string dir = tmp / "ref";
     if (!fs::exists(dir)) {
-      EXPECT_EQ(run_adam({"evolve", tmp / "tiny.toml", "--out", dir, "--quiet"}, tmp / "ref.log"), 0);
+      EXPECT_EQ(run_adam({"evolve", tmp / "tiny.toml", "--out", dir, "--quiet", "--no-report"}, tmp / "ref.log"), 0);
     }
     return dir;
   }
@@ -41,7 +41,7 @@ TEST_F(Faults, PhysicsThatBlowsUpScoresZeroWithItsReason) {
   std::string cfg = kTinyConfig;
   cfg += "motor_stiffness = 100\nmotor_damping = 0.001\ntorque_limit = 100\nspeed_limit = 1000\ndt = 0.02\n";
   write_file(tmp / "wild.toml", cfg);
-  ASSERT_EQ(run_adam({"evolve", tmp / "wild.toml", "--out", tmp / "wild", "--quiet"}, tmp / "wild.log"), 0)
+  ASSERT_EQ(run_adam({"evolve", tmp / "wild.toml", "--out", tmp / "wild", "--quiet", "--no-report"}, tmp / "wild.log"), 0)
       << read_file(tmp / "wild.log");
   const std::string failures = read_file(tmp / "wild/failures.csv");
   EXPECT_NE(failures.find("m/s (limit 50 m/s)"), std::string::npos) << failures;
@@ -55,16 +55,16 @@ TEST_F(Faults, KilledAtTwentyMomentsAndResumedEveryTimeEndsTheSame) {
   for (int trial = 0; trial < 20; ++trial) {
     SCOPED_TRACE(trial);
     const std::string dir = tmp / ("kill" + std::to_string(trial));
-    const pid_t pid = start_adam({"evolve", tmp / "tiny.toml", "--out", dir, "--quiet"}, tmp / "kill.log");
+    const pid_t pid = start_adam({"evolve", tmp / "tiny.toml", "--out", dir, "--quiet", "--no-report"}, tmp / "kill.log");
     // spread over the whole run: starting up, the baselines, every iteration, the end
     std::this_thread::sleep_for(std::chrono::milliseconds(250 + 47 * trial));
     kill(pid, SIGKILL);
     wait_adam(pid);
     // resume what was saved; a kill before the config was written left no run at all
     const bool started = fs::exists(dir + "/config.toml");
-    const std::vector<std::string> again = started ? std::vector<std::string>{"evolve", "--resume", dir, "--quiet"}
+    const std::vector<std::string> again = started ? std::vector<std::string>{"evolve", "--resume", dir, "--quiet", "--no-report"}
                                                    : std::vector<std::string>{"evolve", tmp / "tiny.toml", "--out", dir,
-                                                                              "--quiet"};
+                                                                              "--quiet", "--no-report"};
     ASSERT_EQ(run_adam(again, tmp / "again.log"), 0) << read_file(tmp / "again.log");
     EXPECT_EQ(differences(comparable_files(dir), reference), "");
   }
@@ -75,7 +75,7 @@ TEST_F(Faults, AFullDiskStopsTheRunWithItsLastCheckpointIntact) {
   const std::string disk = tmp / "disk";
   fs::create_directory(disk);
   const int code = in_namespace("mount -t tmpfs -o size=40k tmpfs " + disk + "\n" + ADAM_BINARY + " evolve " +
-                                (tmp / "tiny.toml") + " --out " + disk + "/run --quiet\ncode=$?\n" + "cp -r " + disk +
+                                (tmp / "tiny.toml") + " --out " + disk + "/run --quiet --no-report\ncode=$?\n" + "cp -r " + disk +
                                 "/run " + (tmp / "saved") + "\nexit $code\n");
   const std::string log = read_file(tmp / "script.log");
   EXPECT_EQ(code, 1) << log;
@@ -85,7 +85,7 @@ TEST_F(Faults, AFullDiskStopsTheRunWithItsLastCheckpointIntact) {
   const auto saved = evo::Evolution::restore(read_file(tmp / "saved/checkpoint.bin"));
   ASSERT_TRUE(saved.ok()) << core::format_all(saved.diagnostics());
   EXPECT_LT(saved->iteration(), 6);
-  ASSERT_EQ(run_adam({"evolve", "--resume", tmp / "saved", "--quiet"}, tmp / "resume.log"), 0)
+  ASSERT_EQ(run_adam({"evolve", "--resume", tmp / "saved", "--quiet", "--no-report"}, tmp / "resume.log"), 0)
       << read_file(tmp / "resume.log");
   EXPECT_EQ(differences(comparable_files(tmp / "saved"), comparable_files(reference_run())), "");
 }
@@ -98,7 +98,7 @@ TEST_F(Faults, AFolderThatTurnsReadOnlyStopsTheRunCleanly) {
   fs::create_directory(disk);
   const std::string adam = ADAM_BINARY;
   const int code = in_namespace("mount -t tmpfs tmpfs " + disk + "\n" + adam + " evolve " + (tmp / "long.toml") +
-                                " --out " + disk + "/run --quiet &\npid=$!\n" +
+                                " --out " + disk + "/run --quiet --no-report &\npid=$!\n" +
                                 "while [ $(cat " + disk + "/run/log.csv 2>/dev/null | wc -l) -lt 4 ]; do sleep 0.01; done\n" +
                                 "mount -o remount,ro " + disk + "\nwait $pid\ncode=$?\ncp -r " + disk + "/run " +
                                 (tmp / "saved") + "\nexit $code\n");

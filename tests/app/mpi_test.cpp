@@ -44,13 +44,13 @@ class Mpi : public ::testing::Test {
 };
 
 TEST_F(Mpi, AnyNumberOfRanksGivesTheSameRunAsOneProcess) {
-  ASSERT_EQ(run_adam({"evolve", tmp / "tiny.toml", "--out", tmp / "ref", "--quiet", "--workers", "1"}, tmp / "ref.log"),
+  ASSERT_EQ(run_adam({"evolve", tmp / "tiny.toml", "--out", tmp / "ref", "--quiet", "--no-report", "--workers", "1"}, tmp / "ref.log"),
             0);
   const auto reference = comparable_files(tmp / "ref");
   for (int ranks : {1, 2, 3}) {
     SCOPED_TRACE(ranks);
     const std::string dir = tmp / ("mpi" + std::to_string(ranks));
-    ASSERT_EQ(run_mpirun(ranks, {"evolve", tmp / "tiny.toml", "--out", dir, "--quiet"}, tmp / "mpi.log"), 0)
+    ASSERT_EQ(run_mpirun(ranks, {"evolve", tmp / "tiny.toml", "--out", dir, "--quiet", "--no-report"}, tmp / "mpi.log"), 0)
         << read_file(tmp / "mpi.log");
     EXPECT_EQ(differences(comparable_files(dir), reference), "");
     const auto j = nlohmann::json::parse(read_file(dir + "/run.json"));
@@ -63,13 +63,13 @@ TEST_F(Mpi, ADeadRankStopsTheRunWithItsCheckpointIntact) {
   const std::string dir = tmp / "dies";
   auto env = kMpiEnv;
   env.push_back("ADAM_TEST_FAULT=crash:3");
-  const int code = run_mpirun(3, {"evolve", tmp / "tiny.toml", "--out", dir, "--quiet"}, tmp / "dies.log", env);
+  const int code = run_mpirun(3, {"evolve", tmp / "tiny.toml", "--out", dir, "--quiet", "--no-report"}, tmp / "dies.log", env);
   EXPECT_NE(code, 0);
   const std::string log = read_file(tmp / "dies.log");
   EXPECT_NE(log.find("signal 11"), std::string::npos) << log;  // mpirun names the rank and the signal
   // resumed without MPI (and without the fault) it ends as a run that never failed
-  ASSERT_EQ(run_adam({"evolve", "--resume", dir, "--quiet"}, tmp / "resume.log"), 0) << read_file(tmp / "resume.log");
-  ASSERT_EQ(run_adam({"evolve", tmp / "tiny.toml", "--out", tmp / "ref", "--quiet"}, tmp / "ref.log"), 0);
+  ASSERT_EQ(run_adam({"evolve", "--resume", dir, "--quiet", "--no-report"}, tmp / "resume.log"), 0) << read_file(tmp / "resume.log");
+  ASSERT_EQ(run_adam({"evolve", tmp / "tiny.toml", "--out", tmp / "ref", "--quiet", "--no-report"}, tmp / "ref.log"), 0);
   EXPECT_EQ(differences(comparable_files(dir), comparable_files(tmp / "ref")), "");
 }
 
