@@ -5,25 +5,14 @@
 #include <sys/wait.h>
 
 #include "app/commands.h"
-#include "test_support.h"
+#include "support/cli_run.h"
+#include "support/files.h"
 
 namespace adam::app {
 namespace {
 
-struct CliRun {
-  int code;
-  std::string out;
-  std::string err;
-};
-
-CliRun cli(std::vector<std::string> args) {
-  args.insert(args.begin(), "adam");
-  std::vector<const char*> argv;
-  for (const auto& a : args) argv.push_back(a.c_str());
-  std::ostringstream out, err;
-  const int code = run_cli(static_cast<int>(argv.size()), argv.data(), out, err);
-  return {code, out.str(), err.str()};
-}
+using adam::testing::CliRun;
+CliRun cli(std::vector<std::string> args) { return adam::testing::run_cli(std::move(args)); }
 
 // the real binary, for exit codes as the shell sees them
 int shell(const std::string& args) {

@@ -9,7 +9,7 @@
 #include <cstring>
 #include <thread>
 
-#include "app/evolve_support.h"
+#include "support/run_folder.h"
 #include "core/numbers.h"
 #include "evo/evolution.h"
 

@@ -7,7 +7,7 @@
 #include <sstream>
 
 #include "script/script.h"
-#include "test_support.h"
+#include "support/files.h"
 
 namespace adam {
 namespace {

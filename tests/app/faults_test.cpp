@@ -8,7 +8,7 @@
 #include <chrono>
 #include <thread>
 
-#include "app/evolve_support.h"
+#include "support/run_folder.h"
 #include "evo/evolution.h"
 
 namespace adam::app {

@@ -9,7 +9,7 @@
 
 #include "evo/checkpoint.h"
 #include "fuzz/checks.h"
-#include "test_support.h"
+#include "support/files.h"
 
 namespace adam::fuzz {
 namespace {

@@ -4,7 +4,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "app/evolve_support.h"
+#include "support/run_folder.h"
 
 namespace adam::app {
 namespace {

@@ -8,6 +8,8 @@
 #include <sys/wait.h>
 
 #include "app/commands.h"
+#include "support/cli_run.h"
+#include "support/files.h"
 #include "render/shaders.h"
 #include "video/png.h"
 
@@ -16,27 +18,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct CommandRun {
-  int code;
-  std::string out;
-  std::string err;
-};
+testing::CliRun adam(std::vector<std::string> args) { return testing::run_cli(std::move(args)); }
 
-CommandRun adam(std::vector<std::string> args) {
-  args.insert(args.begin(), "adam");
-  std::vector<const char*> argv;
-  for (const auto& a : args) argv.push_back(a.c_str());
-  std::ostringstream out, err;
-  const int code = run_cli(static_cast<int>(argv.size()), argv.data(), out, err);
-  return {code, out.str(), err.str()};
-}
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using testing::read_file;
 
 const std::string kQuadruped = std::string(ADAM_SOURCE_DIR) + "/examples/quadruped.adam";
 
@@ -65,10 +49,10 @@ class RenderCommand : public ::testing::Test {
 
 TEST_F(RenderCommand, WritesAPngOfTheRobot) {
   const std::string png = dir + "/q.png";
-  const CommandRun r = adam({"render", kQuadruped, "--png", png, "--size", "320x240"});
+  const testing::CliRun r = adam({"render", kQuadruped, "--png", png, "--size", "320x240"});
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_EQ(r.out, png + ": 320x240 picture of robot 'quadruped' (chase camera)\n");
-  const auto image = video::decode_png(slurp(png));
+  const auto image = video::decode_png(read_file(png));
   ASSERT_TRUE(image.ok());
   EXPECT_EQ(image->width, 320);
   EXPECT_EQ(image->height, 240);
@@ -91,19 +75,19 @@ TEST_F(RenderCommand, WritesAPngOfTheRobot) {
 TEST_F(RenderCommand, EveryCameraAndTheShaderDirectoryWork) {
   for (const char* camera : {"chase", "top", "fixed"}) {
     const std::string png = dir + "/" + camera + ".png";
-    const CommandRun r = adam({"render", kQuadruped, "--png", png, "--size", "160x120", "--camera", camera});
+    const testing::CliRun r = adam({"render", kQuadruped, "--png", png, "--size", "160x120", "--camera", camera});
     EXPECT_EQ(r.code, 0) << camera << ": " << r.err;
   }
   const std::string from_files = dir + "/files.png";
   const std::string builtin = dir + "/builtin.png";
   ASSERT_EQ(adam({"render", kQuadruped, "--png", from_files, "--size", "160x120", "--shaders", shader_dir()}).code, 0);
   ASSERT_EQ(adam({"render", kQuadruped, "--png", builtin, "--size", "160x120"}).code, 0);
-  EXPECT_EQ(slurp(from_files), slurp(builtin)) << "the same shaders give the same picture";
+  EXPECT_EQ(read_file(from_files), read_file(builtin)) << "the same shaders give the same picture";
 }
 
 TEST_F(RenderCommand, AnUnwritableOutputIsInvalidAndLeavesNothing) {
   const std::string png = dir + "/no/such/dir/q.png";
-  const CommandRun r = adam({"render", kQuadruped, "--png", png, "--size", "64x48"});
+  const testing::CliRun r = adam({"render", kQuadruped, "--png", png, "--size", "64x48"});
   EXPECT_EQ(r.code, 1);
   EXPECT_NE(r.err.find(png + ": error: cannot write the picture"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("No such file or directory"), std::string::npos) << r.err;
@@ -112,7 +96,7 @@ TEST_F(RenderCommand, AnUnwritableOutputIsInvalidAndLeavesNothing) {
 
 TEST_F(RenderCommand, AMissingShaderDirectoryIsInvalid) {
   const std::string png = dir + "/q.png";
-  const CommandRun r = adam({"render", kQuadruped, "--png", png, "--shaders", dir + "/nowhere"});
+  const testing::CliRun r = adam({"render", kQuadruped, "--png", png, "--shaders", dir + "/nowhere"});
   EXPECT_EQ(r.code, 1);
   EXPECT_EQ(r.err, dir + "/nowhere: error: cannot read the shader directory: No such file or directory\n");
   EXPECT_FALSE(fs::exists(png));
@@ -121,7 +105,7 @@ TEST_F(RenderCommand, AMissingShaderDirectoryIsInvalid) {
 TEST_F(RenderCommand, AShaderDirectoryWithAFileMissingNamesIt) {
   const std::string shaders = shader_dir();
   fs::remove(shaders + "/sky.frag");
-  const CommandRun r = adam({"render", kQuadruped, "--png", dir + "/q.png", "--shaders", shaders});
+  const testing::CliRun r = adam({"render", kQuadruped, "--png", dir + "/q.png", "--shaders", shaders});
   EXPECT_EQ(r.code, 1);
   EXPECT_NE(r.err.find(shaders + "/sky.frag: error: cannot read file"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(dir + "/q.png"));
@@ -130,7 +114,7 @@ TEST_F(RenderCommand, AShaderDirectoryWithAFileMissingNamesIt) {
 TEST_F(RenderCommand, ABrokenShaderIsInvalidWithTheLogAndLeavesNothing) {
   const std::string shaders = shader_dir("scene.frag", "#version 330 core\nvoid main() { nonsense; }\n");
   const std::string png = dir + "/q.png";
-  const CommandRun r = adam({"render", kQuadruped, "--png", png, "--shaders", shaders});
+  const testing::CliRun r = adam({"render", kQuadruped, "--png", png, "--shaders", shaders});
   EXPECT_EQ(r.code, 1);
   EXPECT_NE(r.err.find("scene.frag: error: shader does not compile"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("nonsense"), std::string::npos) << r.err;
@@ -140,7 +124,7 @@ TEST_F(RenderCommand, ABrokenShaderIsInvalidWithTheLogAndLeavesNothing) {
 TEST_F(RenderCommand, AnInvalidRobotIsInvalidInput) {
   const std::string robot = dir + "/bad.adam";
   std::ofstream(robot) << "robot b body { module a rigid angle 100 }";
-  const CommandRun r = adam({"render", robot, "--png", dir + "/q.png"});
+  const testing::CliRun r = adam({"render", robot, "--png", dir + "/q.png"});
   EXPECT_EQ(r.code, 1);
   EXPECT_NE(r.err.find("angle 100 outside [-90, 90]"), std::string::npos);
   EXPECT_FALSE(fs::exists(dir + "/q.png"));
@@ -148,7 +132,7 @@ TEST_F(RenderCommand, AnInvalidRobotIsInvalidInput) {
 }
 
 TEST_F(RenderCommand, ASizeTheRendererCannotMakeIsInvalid) {
-  const CommandRun r = adam({"render", kQuadruped, "--png", dir + "/q.png", "--size", "8x8"});
+  const testing::CliRun r = adam({"render", kQuadruped, "--png", dir + "/q.png", "--size", "8x8"});
   EXPECT_EQ(r.code, 1);
   EXPECT_NE(r.err.find("image size 8x8 outside [16, 4096]"), std::string::npos) << r.err;
 }
@@ -156,14 +140,14 @@ TEST_F(RenderCommand, ASizeTheRendererCannotMakeIsInvalid) {
 TEST_F(RenderCommand, BadUsageExitsTwo) {
   EXPECT_EQ(adam({"render", kQuadruped}).code, 2) << "--png is required";
   EXPECT_EQ(adam({"render", "--png", dir + "/q.png"}).code, 2);
-  const CommandRun size = adam({"render", kQuadruped, "--png", dir + "/q.png", "--size", "640by480"});
+  const testing::CliRun size = adam({"render", kQuadruped, "--png", dir + "/q.png", "--size", "640by480"});
   EXPECT_EQ(size.code, 2);
   EXPECT_NE(size.err.find("expected WxH such as 640x480, got '640by480'"), std::string::npos) << size.err;
-  const CommandRun camera = adam({"render", kQuadruped, "--png", dir + "/q.png", "--camera", "side"});
+  const testing::CliRun camera = adam({"render", kQuadruped, "--png", dir + "/q.png", "--camera", "side"});
   EXPECT_EQ(camera.code, 2);
   EXPECT_NE(camera.err.find("expected chase, top or fixed"), std::string::npos) << camera.err;
   EXPECT_EQ(entries(), 0);
-  const CommandRun help = adam({"render", "--help"});
+  const testing::CliRun help = adam({"render", "--help"});
   EXPECT_EQ(help.code, 0);
   EXPECT_NE(help.out.find("--camera"), std::string::npos);
 }

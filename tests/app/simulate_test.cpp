@@ -8,7 +8,7 @@
 #include <sys/wait.h>
 
 #include "app/commands.h"
-#include "test_support.h"
+#include "support/files.h"
 
 namespace adam::app {
 namespace {

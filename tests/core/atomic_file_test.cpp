@@ -1,5 +1,5 @@
 #include "core/atomic_file.h"
-#include "test_support.h"
+#include "support/files.h"
 
 #include <gtest/gtest.h>
 #include <cstdlib>

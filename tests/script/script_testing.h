@@ -6,7 +6,7 @@
 #include <string>
 
 #include "script/script.h"
-#include "test_support.h"
+#include "support/files.h"
 
 namespace adam::script::testing {
 

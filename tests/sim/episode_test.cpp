@@ -9,7 +9,7 @@
 #include "robot/assemble.h"
 #include "script/script.h"
 #include "sim/episode.h"
-#include "test_support.h"
+#include "support/files.h"
 
 namespace adam::sim {
 namespace {

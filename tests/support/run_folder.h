@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "test_support.h"
+#include "support/files.h"
 
 namespace adam::testing {
 
