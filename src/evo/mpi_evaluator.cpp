@@ -2,7 +2,9 @@
 
 #include <mpi.h>
 
+#include <chrono>
 #include <cstdlib>
+#include <thread>
 #include <deque>
 #include <stdexcept>
 
@@ -21,10 +23,16 @@ void send(const std::string& bytes, int to, int tag) {
   MPI_Send(bytes.data(), static_cast<int>(bytes.size()), MPI_BYTE, to, tag, MPI_COMM_WORLD);
 }
 
-// the next message from `from` (or any rank), whole
+// the next message from `from` (or any rank), whole. It waits by polling with short
+// sleeps rather than in MPI_Probe, which spins: rank 0 mostly waits, and on a machine
+// with as many ranks as cores a spinning rank 0 would take a core from an evaluator.
 std::string receive(int from, int& source, int& tag) {
   MPI_Status status;
-  MPI_Probe(from, MPI_ANY_TAG, MPI_COMM_WORLD, &status);
+  for (int ready = 0;;) {
+    MPI_Iprobe(from, MPI_ANY_TAG, MPI_COMM_WORLD, &ready, &status);
+    if (ready) break;
+    std::this_thread::sleep_for(std::chrono::microseconds(100));
+  }
   int size = 0;
   MPI_Get_count(&status, MPI_BYTE, &size);
   std::string bytes(static_cast<std::size_t>(size), '\0');
