@@ -39,6 +39,11 @@ endif()
 if(ADAM_SANITIZE)
   target_compile_options(adam_flags INTERFACE
     -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  # the sanitizers' instrumentation makes GCC 12 see uninitialised values in <regex> and
+  # <functional> that are not there
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    target_compile_options(adam_flags INTERFACE -Wno-maybe-uninitialized)
+  endif()
   target_link_options(adam_flags INTERFACE -fsanitize=address,undefined)
 endif()
 
