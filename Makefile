@@ -2,8 +2,9 @@
 # packages that are missing, configure CMake (Release, in build/) and build first.
 
 BUILD   ?= build
+# one clang build with ASan + UBSan serves the sanitized test suite and the fuzz targets
 SANITIZE_BUILD ?= build-sanitize
-FUZZ_BUILD   ?= build-fuzz
+FUZZ_BUILD   := $(SANITIZE_BUILD)
 FUZZ_SECONDS ?= 300
 FUZZ_TARGETS := script config checkpoint
 JOBS    ?= $(shell nproc)
@@ -31,7 +32,7 @@ define install_missing
 	fi
 endef
 
-.PHONY: all deps test-deps build demo test test-sanitize bench fuzz fuzz-build clean
+.PHONY: all deps test-deps build demo test sanitize-configure test-sanitize bench fuzz fuzz-build clean
 
 all: build
 
@@ -56,25 +57,27 @@ test: test-deps build fuzz-build
 	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS)
 	$(MAKE) --no-print-directory fuzz FUZZ_SECONDS=30
 
+sanitize-configure: test-deps
+	CC=clang-14 CXX=clang++-14 cmake -S . -B $(SANITIZE_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+	  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -gline-tables-only" -DADAM_FUZZ=ON -DADAM_WARNINGS_AS_ERRORS=ON
+
 # the whole suite under AddressSanitizer + UndefinedBehaviorSanitizer (leaks reported too)
-test-sanitize: test-deps
-	cmake -S . -B $(SANITIZE_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DADAM_SANITIZE=ON -DADAM_WARNINGS_AS_ERRORS=ON
+test-sanitize: sanitize-configure
 	cmake --build $(SANITIZE_BUILD) -j $(JOBS)
 	ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
 	  LSAN_OPTIONS=suppressions=$(CURDIR)/tests/sanitize/lsan.supp \
 	  ctest --test-dir $(SANITIZE_BUILD) --output-on-failure -j $(JOBS)
 
-# the libFuzzer targets, built with clang and sanitizers in their own build folder
-fuzz-build: test-deps
-	CC=clang-14 CXX=clang++-14 cmake -S . -B $(FUZZ_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DADAM_FUZZ=ON
-	cmake --build $(FUZZ_BUILD) -j $(JOBS) --target fuzz_targets
+# the libFuzzer targets, in the sanitizer build
+fuzz-build: sanitize-configure
+	cmake --build $(SANITIZE_BUILD) -j $(JOBS) --target fuzz_targets
 
 fuzz: fuzz-build
-	@printf '%s\n' $(FUZZ_TARGETS) | xargs -P $(JOBS) -I{} tests/fuzz/run.sh $(FUZZ_BUILD) {} $(FUZZ_SECONDS)
+	@printf '%s\n' $(FUZZ_TARGETS) | xargs -P $(words $(FUZZ_TARGETS)) -I{} tests/fuzz/run.sh $(FUZZ_BUILD) {} $(FUZZ_SECONDS)
 
 bench: build
 	$(BUILD)/tests/bench_sim
 	$(BUILD)/tests/bench_render
 
 clean:
-	rm -rf $(BUILD) $(FUZZ_BUILD) $(SANITIZE_BUILD)
+	rm -rf $(BUILD) $(SANITIZE_BUILD)

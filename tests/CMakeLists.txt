@@ -6,6 +6,8 @@ function(adam_test name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE adam_flags GTest::gtest_main ${ADAM_TEST_LIBS})
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+  # the test code itself gains nothing from -O3 and compiles a quarter faster without it
+  target_compile_options(${name} PRIVATE -O1)
   target_compile_definitions(${name} PRIVATE
     ADAM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     ADAM_BINARY="$<TARGET_FILE:adam>")
@@ -42,15 +44,18 @@ set(ADAM_TEST_LIBS adam_sim adam_script)
 adam_test(sim_tests sim/physics_test.cpp sim/episode_test.cpp sim/controller_test.cpp sim/settings_test.cpp)
 target_link_libraries(sim_tests PRIVATE PkgConfig::ODE)
 
-# benchmarks: built with the tests, run by `make bench`, never by ctest
-find_package(benchmark REQUIRED)
-add_executable(bench_sim bench/sim_bench.cpp)
-target_link_libraries(bench_sim PRIVATE adam_flags adam_sim adam_script PkgConfig::ODE benchmark::benchmark)
-target_compile_definitions(bench_sim PRIVATE ADAM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-add_executable(bench_render bench/render_bench.cpp)
-target_link_libraries(bench_render PRIVATE adam_flags adam_app benchmark::benchmark_main)
-target_include_directories(bench_render PRIVATE ${PROJECT_SOURCE_DIR}/tests)
-target_compile_definitions(bench_render PRIVATE ADAM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# benchmarks: built with the tests, run by `make bench`, never by ctest; sanitizers
+# would only measure themselves
+if(NOT ADAM_SANITIZE AND NOT ADAM_FUZZ)
+  find_package(benchmark REQUIRED)
+  add_executable(bench_sim bench/sim_bench.cpp)
+  target_link_libraries(bench_sim PRIVATE adam_flags adam_sim adam_script PkgConfig::ODE benchmark::benchmark)
+  target_compile_definitions(bench_sim PRIVATE ADAM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_executable(bench_render bench/render_bench.cpp)
+  target_link_libraries(bench_render PRIVATE adam_flags adam_app benchmark::benchmark_main)
+  target_include_directories(bench_render PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+  target_compile_definitions(bench_render PRIVATE ADAM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()
 
 # the script library only for the test that saved robots read back
 set(ADAM_TEST_LIBS adam_evo adam_script)

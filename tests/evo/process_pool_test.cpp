@@ -37,9 +37,15 @@ Evaluation exact_fitness(const robot::Robot& r) {
 
 bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 
+// a plain SIGSEGV, even where a sanitizer would catch it and exit otherwise
+void crash_now() {
+  ::signal(SIGSEGV, SIG_DFL);
+  ::raise(SIGSEGV);
+}
+
 // the test hooks: a robot named "crash" crashes the process, "hang" never returns
 Evaluation hooked(const robot::Robot& r) {
-  if (r.name == "crash") ::raise(SIGSEGV);
+  if (r.name == "crash") crash_now();
   if (r.name == "hang") ::sleep(100);
   if (r.name == "exit") ::_exit(7);
   if (r.name == "throw") throw std::runtime_error("bad robot");
@@ -270,7 +276,7 @@ TEST(ProcessPool, ARunWithCrashingRobotsGoesOn) {
     return r.modules[0].kind == robot::Kind::powered && r.modules[0].amplitude > 45;
   };
   const auto fragile = [&](const robot::Robot& r) {
-    if (crashes(r)) ::raise(SIGSEGV);
+    if (crashes(r)) crash_now();
     return analytic_fitness(r);
   };
   // the same outcome, without crashing, in this process

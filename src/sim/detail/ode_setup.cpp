@@ -43,7 +43,7 @@ void ensure_ode_initialized() {
   static std::once_flag once;
   std::call_once(once, [] {
     dInitODE2(0);
-    dAllocateODEDataForThread(dAllocateMaskAll);
+    dAllocateODEDataForThread(static_cast<unsigned>(dAllocateMaskAll));
     dSetMessageHandler(&on_message);
     dSetErrorHandler(&on_fatal);
     dSetDebugHandler(&on_fatal);
