@@ -2,6 +2,8 @@
 // Shared pieces of the evo tests: a small, fast config and fitness functions that need no
 // physics.
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 
 #include "evo/config.h"
@@ -30,6 +32,25 @@ inline Evaluation analytic_fitness(const robot::Robot& r) {
 /// Whether `r` passes every check of robot::validate under `c`.
 inline bool valid_under(const robot::Robot& r, const Config& c) {
   return robot::is_valid(r, c.geometry, robot::Limits{c.max_modules});
+}
+
+/// Expects the module's genes within the ranges of `c`, and a module that is not powered
+/// to keep the default control (so that its printed form reads back identically).
+inline void expect_genes_in_range(const robot::Module& m, const Config& c) {
+  EXPECT_GE(m.angle, -90);
+  EXPECT_LE(m.angle, 90);
+  if (m.kind != robot::Kind::powered) {
+    EXPECT_EQ(m.amplitude, robot::kDefaultAmplitude);
+    EXPECT_EQ(m.frequency, robot::kDefaultFrequency);
+    EXPECT_EQ(m.phase, robot::kDefaultPhase);
+    return;
+  }
+  EXPECT_GE(m.amplitude, 0);
+  EXPECT_LE(m.amplitude, c.genes.max_amplitude);
+  EXPECT_GE(m.frequency, c.genes.min_frequency);
+  EXPECT_LE(m.frequency, c.genes.max_frequency);
+  EXPECT_GE(m.phase, 0);
+  EXPECT_LT(m.phase, 360);
 }
 
 }  // namespace adam::evo::testing

@@ -8,6 +8,7 @@
 namespace adam::evo {
 namespace {
 
+using testing::expect_genes_in_range;
 using testing::valid_under;
 
 // a config whose mutation does nothing at all
@@ -81,19 +82,7 @@ TEST(Mutation, NumbersChangeAndStayInTheirRanges) {
       const auto& m = r.modules[i];
       EXPECT_EQ(m.kind, before.modules[i].kind);
       EXPECT_EQ(m.parent_face, before.modules[i].parent_face);
-      EXPECT_GE(m.angle, -90);
-      EXPECT_LE(m.angle, 90);
-      if (m.kind != robot::Kind::powered) {
-        EXPECT_EQ(m.amplitude, robot::kDefaultAmplitude);
-        EXPECT_EQ(m.frequency, robot::kDefaultFrequency);
-        continue;
-      }
-      EXPECT_GE(m.amplitude, 0);
-      EXPECT_LE(m.amplitude, c.genes.max_amplitude);
-      EXPECT_GE(m.frequency, c.genes.min_frequency);
-      EXPECT_LE(m.frequency, c.genes.max_frequency);
-      EXPECT_GE(m.phase, 0);
-      EXPECT_LT(m.phase, 360);
+      expect_genes_in_range(m, c);
     }
   }
 }

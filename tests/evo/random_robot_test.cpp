@@ -10,6 +10,7 @@
 namespace adam::evo {
 namespace {
 
+using testing::expect_genes_in_range;
 using testing::valid_under;
 
 TEST(RandomRobot, ValidAndWithinTheSizeRange) {
@@ -33,26 +34,12 @@ TEST(RandomRobot, KindsFacesAndValuesVary) {
     core::Rng rng = stream(8, 0, i, Purpose::initial_robot);
     for (const auto& m : random_robot(rng, c).modules) {
       kinds.insert(static_cast<int>(m.kind));
-      EXPECT_GE(m.angle, -90);
-      EXPECT_LE(m.angle, 90);
       if (m.parent >= 0) {
         parent_faces.insert(m.parent_face);
         child_faces.insert(m.child_face);
         orients.insert(m.orient);
       }
-      if (m.kind == robot::Kind::powered) {
-        EXPECT_GE(m.amplitude, 0);
-        EXPECT_LE(m.amplitude, c.genes.max_amplitude);
-        EXPECT_GE(m.frequency, c.genes.min_frequency);
-        EXPECT_LE(m.frequency, c.genes.max_frequency);
-        EXPECT_GE(m.phase, 0);
-        EXPECT_LT(m.phase, 360);
-      } else {
-        // unset control, so that the printed robot reads back identically
-        EXPECT_EQ(m.amplitude, robot::kDefaultAmplitude);
-        EXPECT_EQ(m.frequency, robot::kDefaultFrequency);
-        EXPECT_EQ(m.phase, robot::kDefaultPhase);
-      }
+      expect_genes_in_range(m, c);
     }
   }
   EXPECT_EQ(kinds.size(), 3u);
