@@ -174,6 +174,16 @@ core::Result<Setup> setup_run(const EvolveOptions& options) {
   return setup;
 }
 
+// worker processes evaluate; fork() happens before anything starts threads. A --workers
+// override changes no result, so the config and the checkpoint keep the configured
+// count; run.json records the one used.
+int evolve_in_pool(Setup& setup, const EvolveOptions& options, std::ostream& out, std::ostream& err) {
+  evo::Config pool_config = setup.config.evolution;
+  if (options.workers) pool_config.workers = *options.workers;
+  evo::ProcessPool pool(sim_evaluator(setup.config.simulation), evo::pool_options(pool_config));
+  return evolve(setup, pool, pool.workers(), options, out, err);
+}
+
 // under mpirun: rank 0 runs the evolution, the other ranks only evaluate, with the
 // settings rank 0 sends them (they touch no file)
 int evolve_mpi(const EvolveOptions& options, std::ostream& out, std::ostream& err) {
@@ -184,13 +194,15 @@ int evolve_mpi(const EvolveOptions& options, std::ostream& out, std::ostream& er
     if (settings.empty()) return kExitInvalid;  // rank 0 could not start the run
     const auto config = parse_config(settings, "settings from rank 0");
     if (!config) return fail(err, config.diagnostics());
-    evo::serve_mpi_rank(sim_evaluator(config->simulation));
+    evo::serve_mpi_rank(sim_evaluator(config->simulation), config->evolution.worker_time_limit);
     return kExitOk;
   }
   auto setup = setup_run(options);
   evo::broadcast_from_root(setup ? write_config(setup->config) : "");
   if (!setup) return fail(err, setup.diagnostics());
-  evo::MpiEvaluator evaluator(sim_evaluator(setup->config.simulation), mpi.size());
+  // a single rank keeps the worker processes, and with them the crash and hang guards
+  if (mpi.size() < 2) return evolve_in_pool(*setup, options, out, err);
+  evo::MpiEvaluator evaluator(mpi.size());
   return evolve(*setup, evaluator, evaluator.workers(), options, out, err);
 }
 
@@ -200,13 +212,7 @@ int run_evolve(const EvolveOptions& options, std::ostream& out, std::ostream& er
   if (options.mpi || evo::launched_by_mpi()) return evolve_mpi(options, out, err);
   auto setup = setup_run(options);
   if (!setup) return fail(err, setup.diagnostics());
-  // workers first: fork() before anything starts threads. A --workers override changes
-  // no result, so the config and the checkpoint keep the configured count; run.json
-  // records the one used.
-  evo::Config pool_config = setup->config.evolution;
-  if (options.workers) pool_config.workers = *options.workers;
-  evo::ProcessPool pool(sim_evaluator(setup->config.simulation), evo::pool_options(pool_config));
-  return evolve(*setup, pool, pool.workers(), options, out, err);
+  return evolve_in_pool(*setup, options, out, err);
 }
 
 }  // namespace adam::app

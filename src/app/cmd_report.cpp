@@ -22,18 +22,12 @@ inline constexpr std::size_t kFailuresShown = 20;
 
 using Done = core::Result<bool>;
 
-std::string id6(std::uint64_t id) {
-  std::string s = std::to_string(id);
-  return std::string(s.size() < 6 ? 6 - s.size() : 0, '0') + s;
-}
-
 // fills a ReportData section by section, writing each file into the staged folder
 class ReportBuilder {
  public:
   ReportBuilder(const RunFolder& folder, const ReportStage& stage)
       : m_f(folder), m_run(folder.run), m_stage(stage), m_geometry(folder.config.evolution.geometry),
-        m_distance_note(" m: the distance covered in " + core::format_double(folder.config.simulation.seconds) +
-                        " s") {
+        m_seconds(folder.config.simulation.seconds) {
     m_data.run = folder.facts;
     m_data.settings = folder.config.simulation;
     m_data.stylesheet = "style.css";
@@ -70,7 +64,7 @@ class ReportBuilder {
       return p;
     b.script_file = "robots/best_" + std::to_string(best.id) + ".adam";
     b.script_text = robot_script(best.robot, "best_" + std::to_string(best.id),
-                                 {"fitness " + core::format_double(best.fitness) + m_distance_note,
+                                 {fitness_line(best.fitness, m_seconds),
                                   "id " + std::to_string(best.id) + ", born in iteration " + std::to_string(best.born) +
                                       " by " + std::string(evo::operator_name(best.op)),
                                   "seed " + std::to_string(m_run.state().seed)});
@@ -115,11 +109,8 @@ class ReportBuilder {
       if (auto s = still(*camera, "fame_" + rank, ind.robot, "robot " + std::to_string(ind.id) + " at rest", card.still);
           !s)
         return s;
-      card.script_file = "robots/fame_" + rank + "_id" + id6(ind.id) + ".adam";
-      const std::string text = robot_script(
-          ind.robot, "fame_" + std::to_string(ind.id),
-          {"rank " + rank + " of the final population", "fitness " + core::format_double(ind.fitness) + m_distance_note,
-           "id " + std::to_string(ind.id) + ", born in iteration " + std::to_string(ind.born) + " by " + card.made_by});
+      card.script_file = "robots/fame_" + rank + "_id" + zero_padded(ind.id, 6) + ".adam";
+      const std::string text = fame_script(ind, r + 1, m_seconds);
       if (auto w = m_stage.write(card.script_file, text); !w) return w;
       m_data.hall_of_fame.push_back(card);
     }
@@ -189,7 +180,7 @@ class ReportBuilder {
   const evo::Evolution& m_run;
   const ReportStage& m_stage;
   const robot::Geometry m_geometry;
-  const std::string m_distance_note;
+  const double m_seconds;  // s, the timed phase that fitness measures
   report::ReportData m_data;
   double m_movie_seconds = 0.0;
   core::Diagnostics m_notes;

@@ -23,22 +23,23 @@ std::string machine_text(const nlohmann::json& m) {
   return out;
 }
 
-// run.json's record; the state gives what it also knows (population, counts)
+// run.json's record (read_context's part, and what only the report shows)
 core::Result<bool> read_record(const std::string& text, const std::string& file, RunFolder& f) {
+  auto context = read_context(text, file);
+  if (!context) return context.diagnostics();
+  report::RunFacts& x = f.facts;
+  x.name = context->config_name;
+  x.started = context->clock.started;
+  x.ended = context->clock.ended;
+  x.wall_seconds = context->clock.wall_seconds;
+  x.workers = context->clock.workers;
+  x.sessions = context->clock.sessions;
+  f.baselines = std::move(context->baselines);
   try {
     const auto j = nlohmann::json::parse(text);
-    report::RunFacts& x = f.facts;
-    x.name = j.at("config").get<std::string>();
     x.version = j.value("version", std::string("unknown"));
     x.machine = j.contains("machine") ? machine_text(j["machine"]) : "unknown";
-    x.started = j.value("started", std::string());
-    x.ended = j.contains("ended") && j["ended"].is_string() ? j["ended"].get<std::string>() : "";
-    x.wall_seconds = j.value("wall_seconds", 0.0);
     x.evaluations_per_second = j.value("evaluations_per_second", 0.0);
-    x.workers = j.value("workers", 0);
-    x.sessions = j.value("sessions", 1);
-    for (const auto& [name, b] : j.at("baselines").items())
-      f.baselines.push_back({name, b.at("fitness").get<double>(), b.value("failure", std::string())});
     return true;
   } catch (const std::exception& e) {
     return fail(file, std::string("cannot read the run's record: ") + e.what());

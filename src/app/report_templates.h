@@ -11,7 +11,7 @@ namespace adam::app {
 
 const std::vector<core::EmbeddedFile>& embedded_templates();
 
-/// The text of templates/`name` ("report.html", "style.css"); empty if there is none.
+/// The text of templates/`name` ("report.html", "style.css").
 std::string_view template_text(std::string_view name);
 
 }  // namespace adam::app

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/files.h"
+#include "core/atomic_file.h"
 #include "core/numbers.h"
 #include "evo/process_pool.h"
 #include "script/printer.h"
@@ -20,11 +21,6 @@ namespace fs = std::filesystem;
 namespace {
 
 core::Diagnostic fail(const std::string& path, const std::string& what) { return core::error_at(path, 0, 0, what); }
-
-std::string padded(std::uint64_t v, int width) {
-  std::string s = std::to_string(v);
-  return std::string(s.size() < static_cast<std::size_t>(width) ? static_cast<std::size_t>(width) - s.size() : 0, '0') + s;
-}
 
 nlohmann::json machine() {
   char host[256] = "";
@@ -40,12 +36,33 @@ core::Result<bool> write(const std::string& path, const std::string& text) { ret
 
 }  // namespace
 
+namespace {
+bool is_stale_temp(const fs::directory_entry& e) {
+  return e.is_regular_file() && core::is_atomic_temp_name(e.path().filename().string());
+}
+}  // namespace
+
+std::string zero_padded(std::uint64_t v, int width) {
+  std::string s = std::to_string(v);
+  return std::string(s.size() < static_cast<std::size_t>(width) ? static_cast<std::size_t>(width) - s.size() : 0, '0') + s;
+}
+
+std::string fitness_line(double fitness, double seconds) {
+  return "fitness " + core::format_double(fitness) + " m: the distance covered in " + core::format_double(seconds) + " s";
+}
+
+std::string fame_script(const evo::Individual& ind, int rank, double seconds) {
+  return robot_script(ind.robot, "fame_" + std::to_string(ind.id),
+                      {"rank " + std::to_string(rank) + " of the final population", fitness_line(ind.fitness, seconds),
+                       "id " + std::to_string(ind.id) + ", born in iteration " + std::to_string(ind.born) + " by " +
+                           std::string(evo::operator_name(ind.op))});
+}
+
 void remove_stale_temp_files(const std::string& dir) {
   for (const std::string sub : {"", "/best", "/hall_of_fame"}) {
     std::error_code ec;
     for (const auto& e : fs::directory_iterator(dir + sub, ec))
-      if (e.is_regular_file() && e.path().filename().string().find(".tmp.") != std::string::npos)
-        fs::remove(e.path(), ec);
+      if (is_stale_temp(e)) fs::remove(e.path(), ec);
   }
 }
 
@@ -53,10 +70,14 @@ core::Result<bool> create_run_folder(const std::string& dir) {
   std::error_code ec;
   if (fs::exists(dir, ec)) {
     if (!fs::is_directory(dir, ec)) return fail(dir, "exists and is not a folder");
-    remove_stale_temp_files(dir);  // a run killed before its config was written
-    if (!fs::is_empty(dir, ec))
+    // a run killed before its config was written leaves only temp files; anything else
+    // in the folder belongs to someone and is never touched
+    bool only_temps = true;
+    for (const auto& e : fs::directory_iterator(dir, ec)) only_temps = only_temps && is_stale_temp(e);
+    if (!only_temps)
       return fail(dir, "is not empty: continue that run with 'adam evolve --resume " + dir +
                            "', or choose another folder with --out");
+    remove_stale_temp_files(dir);
   }
   fs::create_directories(dir, ec);
   if (ec) return fail(dir, "cannot create the run folder: " + ec.message());
@@ -77,7 +98,7 @@ std::string log_csv(const std::vector<evo::LogRow>& log) {
 }
 
 std::string best_file(const evo::NewBest& best) {
-  return "best/" + padded(static_cast<std::uint64_t>(best.iteration), 4) + "_id" + padded(best.id, 6) + ".adam";
+  return "best/" + zero_padded(static_cast<std::uint64_t>(best.iteration), 4) + "_id" + zero_padded(best.id, 6) + ".adam";
 }
 
 std::string robot_script(const robot::Robot& robot, const std::string& name, std::vector<std::string> comments) {
@@ -145,7 +166,6 @@ std::string failures_csv(const std::vector<evo::Failure>& failures) {
 core::Result<bool> save_run(const std::string& dir, const evo::Evolution& run, const RunContext& context, bool final) {
   const auto& state = run.state();
   if (auto r = write(dir + "/failures.csv", failures_csv(state.failures)); !r) return r;
-  const std::string distance = " m: the distance covered in " + core::format_double(context.seconds) + " s";
   if (auto r = write(dir + "/log.csv", log_csv(state.log)); !r) return r;
   std::error_code ec;
   fs::create_directories(dir + "/best", ec);
@@ -155,7 +175,7 @@ core::Result<bool> save_run(const std::string& dir, const evo::Evolution& run, c
     if (fs::exists(path)) continue;
     const std::string text = robot_script(
         best.robot, "best_" + std::to_string(best.id),
-        {"fitness " + core::format_double(best.fitness) + distance,
+        {fitness_line(best.fitness, context.seconds),
          "id " + std::to_string(best.id) + ", the best so far from iteration " + std::to_string(best.iteration),
          "seed " + std::to_string(state.seed) + "; check with: adam simulate THIS_FILE --config config.toml"});
     if (auto r = write(path, text); !r) return r;
@@ -168,13 +188,8 @@ core::Result<bool> save_run(const std::string& dir, const evo::Evolution& run, c
     for (int r = 0; r < n; ++r) {
       const auto& ind = run.population()[static_cast<std::size_t>(ranking.order[static_cast<std::size_t>(r)])];
       const std::string path =
-          dir + "/hall_of_fame/" + padded(static_cast<std::uint64_t>(r + 1), 2) + "_id" + padded(ind.id, 6) + ".adam";
-      const std::string text = robot_script(
-          ind.robot, "fame_" + std::to_string(ind.id),
-          {"rank " + std::to_string(r + 1) + " of the final population",
-           "fitness " + core::format_double(ind.fitness) + distance,
-           "id " + std::to_string(ind.id) + ", born in iteration " + std::to_string(ind.born) + " by " +
-               std::string(evo::operator_name(ind.op))});
+          dir + "/hall_of_fame/" + zero_padded(static_cast<std::uint64_t>(r + 1), 2) + "_id" + zero_padded(ind.id, 6) + ".adam";
+      const std::string text = fame_script(ind, r + 1, context.seconds);
       if (auto w = write(path, text); !w) return w;
     }
   }
@@ -191,6 +206,10 @@ core::Result<RunContext> read_context(const std::string& text, const std::string
       c.baselines.push_back({name, b.at("fitness").get<double>(), b.at("failure").get<std::string>()});
     c.clock.started = j.at("started").get<std::string>();
     c.clock.sessions = j.at("sessions").get<int>();
+    // what the last session left; a resumed session writes its own
+    c.clock.ended = j.at("ended").is_string() ? j["ended"].get<std::string>() : "";
+    c.clock.wall_seconds = j.at("wall_seconds").get<double>();
+    c.clock.workers = j.at("workers").get<int>();
     return c;
   } catch (const std::exception& e) {
     return core::error_at(file, 0, 0, std::string("cannot read the run's record: ") + e.what());

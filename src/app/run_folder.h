@@ -10,6 +10,7 @@
 // Everything but the times is a function of the run's state, so a resumed run ends with
 // the same files as one that never stopped. Every file is replaced atomically.
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -69,6 +70,15 @@ struct RunContext {
   std::vector<BaselineResult> baselines;
   RunClock clock;
 };
+
+/// `v` with leading zeros to `width` digits, so that file names sort by number.
+std::string zero_padded(std::uint64_t v, int width);
+
+/// The header line of a saved robot: "fitness F m: the distance covered in S s".
+std::string fitness_line(double fitness, double seconds);
+
+/// The script of the robot of rank `rank` (1 = best) of the final population.
+std::string fame_script(const evo::Individual& ind, int rank, double seconds);
 
 std::string run_json(const evo::Evolution& run, const RunContext& context);
 

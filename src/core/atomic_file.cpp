@@ -9,6 +9,8 @@
 namespace adam::core {
 
 namespace {
+constexpr std::string_view kTempMark = ".tmp.";
+
 std::string failure(const std::string& what, const std::string& path) {
   return what + " '" + path + "': " + std::strerror(errno);
 }
@@ -22,7 +24,7 @@ std::string parent_dir(const std::string& path) {
 }  // namespace
 
 std::string write_file_atomic(const std::string& path, std::string_view data) {
-  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
+  const std::string tmp = path + std::string(kTempMark) + std::to_string(::getpid());
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (fd < 0) return failure("cannot write", path);
   const char* p = data.data();
@@ -58,6 +60,13 @@ std::string write_file_atomic(const std::string& path, std::string_view data) {
     ::close(dir);
   }
   return {};
+}
+
+bool is_atomic_temp_name(std::string_view filename) {
+  const auto mark = filename.rfind(kTempMark);
+  if (mark == std::string_view::npos || mark == 0) return false;
+  const auto pid = filename.substr(mark + kTempMark.size());
+  return !pid.empty() && pid.find_first_not_of("0123456789") == std::string_view::npos;
 }
 
 }  // namespace adam::core

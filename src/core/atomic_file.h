@@ -11,4 +11,8 @@ namespace adam::core {
 /// message naming the path and the system error; the old file is then left untouched.
 std::string write_file_atomic(const std::string& path, std::string_view data);
 
+/// Whether `filename` (no folder) is a temp file write_file_atomic leaves behind when the
+/// process dies before the rename: "NAME.tmp.PID".
+bool is_atomic_temp_name(std::string_view filename);
+
 }  // namespace adam::core

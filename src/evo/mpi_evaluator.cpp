@@ -1,12 +1,15 @@
 #include "evo/mpi_evaluator.h"
 
 #include <mpi.h>
+#include <sys/time.h>
+#include <unistd.h>
 
 #include <chrono>
 #include <cstdlib>
 #include <thread>
 #include <deque>
 #include <stdexcept>
+#include <csignal>
 
 #include "evo/bytes.h"
 #include "evo/robot_codec.h"
@@ -18,6 +21,7 @@ namespace {
 constexpr int kJobTag = 1;
 constexpr int kResultTag = 2;
 constexpr int kStopTag = 3;
+constexpr int kTimeoutExit = 3;  // the exit code of a rank whose evaluation ran out of time
 
 void send(const std::string& bytes, int to, int tag) {
   MPI_Send(bytes.data(), static_cast<int>(bytes.size()), MPI_BYTE, to, tag, MPI_COMM_WORLD);
@@ -58,7 +62,9 @@ bool launched_by_mpi() {
   return false;
 }
 
-MpiEvaluator::MpiEvaluator(EvaluateOne fn, int size) : m_fn(std::move(fn)), m_size(size) {}
+MpiEvaluator::MpiEvaluator(int size) : m_size(size) {
+  if (size < 2) throw std::invalid_argument("MpiEvaluator needs at least 2 ranks");
+}
 
 MpiEvaluator::~MpiEvaluator() {
   for (int r = 1; r < m_size; ++r) send("", r, kStopTag);
@@ -66,10 +72,6 @@ MpiEvaluator::~MpiEvaluator() {
 
 std::vector<Evaluation> MpiEvaluator::evaluate(const std::vector<robot::Robot>& robots) {
   std::vector<Evaluation> out(robots.size());
-  if (m_size <= 1) {
-    for (std::size_t i = 0; i < robots.size(); ++i) out[i] = evaluate_guarded(m_fn, robots[i]);
-    return out;
-  }
   // one robot at a time to each idle rank, the next as soon as it answers
   std::size_t next = 0, pending = 0;
   const auto hand_out = [&](int rank) {
@@ -98,7 +100,27 @@ std::vector<Evaluation> MpiEvaluator::evaluate(const std::vector<robot::Robot>& 
   return out;
 }
 
-void serve_mpi_rank(const EvaluateOne& fn) {
+namespace {
+// the watchdog of serve_mpi_rank; only async-signal-safe calls
+void on_evaluation_timeout(int) {
+  static const char kMessage[] =
+      "adam: an MPI rank took longer than worker_time_limit to evaluate a robot; the run stops with its "
+      "checkpoint intact (resume it without MPI, where worker processes score such a robot 0)\n";
+  [[maybe_unused]] const auto written = ::write(STDERR_FILENO, kMessage, sizeof kMessage - 1);
+  ::_exit(kTimeoutExit);
+}
+
+void arm_watchdog(double seconds) {
+  itimerval t{};
+  const auto whole = static_cast<long>(seconds);
+  t.it_value.tv_sec = whole;
+  t.it_value.tv_usec = static_cast<long>((seconds - static_cast<double>(whole)) * 1e6);
+  ::setitimer(ITIMER_REAL, &t, nullptr);
+}
+}  // namespace
+
+void serve_mpi_rank(const EvaluateOne& fn, double time_limit) {
+  std::signal(SIGALRM, on_evaluation_timeout);
   for (;;) {
     int source = 0, tag = 0;
     const std::string job = receive(0, source, tag);
@@ -107,7 +129,9 @@ void serve_mpi_rank(const EvaluateOne& fn) {
     const std::uint32_t index = in.u32();
     const robot::Robot robot = read_robot(in);
     if (!in.ok() || !in.at_end()) throw std::runtime_error("malformed job from MPI rank 0");
+    arm_watchdog(time_limit);
     const Evaluation e = evaluate_guarded(fn, robot);
+    arm_watchdog(0.0);
     ByteWriter reply;
     reply.u32(index);
     reply.f64(e.fitness);

@@ -35,23 +35,25 @@ class MpiSession {
 /// Whether this process was started by an MPI launcher (mpirun, mpiexec, srun).
 bool launched_by_mpi();
 
-/// Rank 0's side. With one rank it evaluates in process.
+/// Rank 0's side, handing robots to ranks 1 … size-1 (size ≥ 2: a single rank has
+/// nobody to hand them to and uses a ProcessPool instead).
 class MpiEvaluator final : public Evaluator {
  public:
-  MpiEvaluator(EvaluateOne fn, int size);
+  explicit MpiEvaluator(int size);
   ~MpiEvaluator() override;  ///< tells the worker ranks to stop
   MpiEvaluator(const MpiEvaluator&) = delete;
   MpiEvaluator& operator=(const MpiEvaluator&) = delete;
   std::vector<Evaluation> evaluate(const std::vector<robot::Robot>& robots) override;
-  int workers() const { return m_size > 1 ? m_size - 1 : 1; }
+  int workers() const { return m_size - 1; }
 
  private:
-  EvaluateOne m_fn;
   int m_size;
 };
 
-/// A worker rank's side: evaluates robots from rank 0 until told to stop.
-void serve_mpi_rank(const EvaluateOne& fn);
+/// A worker rank's side: evaluates robots from rank 0 until told to stop. An evaluation
+/// that takes longer than `time_limit` s ends this rank with a message (MPI cannot carry
+/// on without it), which stops the job as a dead rank does, its checkpoint intact.
+void serve_mpi_rank(const EvaluateOne& fn, double time_limit);
 
 /// Rank 0's `text` on every rank (others pass anything), e.g. the settings of a run.
 std::string broadcast_from_root(const std::string& text);

@@ -92,6 +92,27 @@ TEST_F(Evolve, RefusesToOverwriteARun) {
   EXPECT_EQ(read_file(dir + "/log.csv"), before);
 }
 
+TEST_F(Evolve, AFolderWithSomeoneElsesFilesIsRefusedAndLeftAlone) {
+  const std::string dir = tmp / "mine";
+  fs::create_directory(dir);
+  write_file(dir + "/notes.tmp.txt", "keep me");
+  write_file(dir + "/config.toml.tmp.99", "");
+  EXPECT_EQ(run_adam({"evolve", config(), "--out", dir, "--quiet", "--no-report"}, tmp / "mine.log"), 1);
+  EXPECT_EQ(read_file(dir + "/notes.tmp.txt"), "keep me");
+  EXPECT_TRUE(fs::exists(dir + "/config.toml.tmp.99"));
+}
+
+TEST_F(Evolve, AFolderWithOnlyLeftoverTempFilesStartsTheRun) {
+  // what a run killed before writing its config leaves behind
+  const std::string dir = tmp / "leftovers";
+  fs::create_directory(dir);
+  write_file(dir + "/config.toml.tmp.99", "half");
+  ASSERT_EQ(run_adam({"evolve", config(), "--out", dir, "--quiet", "--no-report"}, tmp / "leftovers.log"), 0)
+      << read_file(tmp / "leftovers.log");
+  EXPECT_FALSE(fs::exists(dir + "/config.toml.tmp.99"));
+  EXPECT_TRUE(fs::exists(dir + "/checkpoint.bin"));
+}
+
 TEST_F(Evolve, SavedBestReSimulatesToItsLoggedFitness) {
   const std::string dir = run("a");
   const auto j = nlohmann::json::parse(read_file(dir + "/run.json"));

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "support/run_folder.h"
+#include "evo/evolution.h"
 
 namespace adam::app {
 namespace {
@@ -54,23 +55,55 @@ TEST_F(Mpi, AnyNumberOfRanksGivesTheSameRunAsOneProcess) {
         << read_file(tmp / "mpi.log");
     EXPECT_EQ(differences(comparable_files(dir), reference), "");
     const auto j = nlohmann::json::parse(read_file(dir + "/run.json"));
-    EXPECT_EQ(j["workers"].get<int>(), ranks > 1 ? ranks - 1 : 1);
+    if (ranks > 1) {
+      EXPECT_EQ(j["workers"].get<int>(), ranks - 1);
+    }
   }
 }
 
-TEST_F(Mpi, ADeadRankStopsTheRunWithItsCheckpointIntact) {
-  // every robot of 3 modules crashes the rank that evaluates it
-  const std::string dir = tmp / "dies";
+TEST_F(Mpi, ASingleRankKeepsTheWorkerProcessesAndTheirCrashGuard) {
+  // every robot of 3 modules crashes whatever evaluates it: a worker process, not rank 0
+  const std::string dir = tmp / "single";
   auto env = kMpiEnv;
   env.push_back("ADAM_TEST_FAULT=crash:3");
+  ASSERT_EQ(run_mpirun(1, {"evolve", tmp / "tiny.toml", "--out", dir, "--quiet", "--no-report"}, tmp / "single.log", env), 0)
+      << read_file(tmp / "single.log");
+  EXPECT_NE(read_file(dir + "/failures.csv").find("worker crashed (signal 11)"), std::string::npos);
+}
+
+TEST_F(Mpi, ADeadRankStopsTheRunWithItsCheckpointIntact) {
+  // every robot of 9 modules crashes the rank that evaluates it; with this seed the first
+  // one comes in iteration 5, after some checkpoints
+  const std::string dir = tmp / "dies";
+  auto env = kMpiEnv;
+  env.push_back("ADAM_TEST_FAULT=crash:9");
   const int code = run_mpirun(3, {"evolve", tmp / "tiny.toml", "--out", dir, "--quiet", "--no-report"}, tmp / "dies.log", env);
   EXPECT_NE(code, 0);
   const std::string log = read_file(tmp / "dies.log");
   EXPECT_NE(log.find("signal 11"), std::string::npos) << log;  // mpirun names the rank and the signal
+  const auto saved = evo::Evolution::restore(read_file(dir + "/checkpoint.bin"));
+  ASSERT_TRUE(saved.ok()) << core::format_all(saved.diagnostics());
+  EXPECT_GE(saved->iteration(), 2);
   // resumed without MPI (and without the fault) it ends as a run that never failed
   ASSERT_EQ(run_adam({"evolve", "--resume", dir, "--quiet", "--no-report"}, tmp / "resume.log"), 0) << read_file(tmp / "resume.log");
   ASSERT_EQ(run_adam({"evolve", tmp / "tiny.toml", "--out", tmp / "ref", "--quiet", "--no-report"}, tmp / "ref.log"), 0);
   EXPECT_EQ(differences(comparable_files(dir), comparable_files(tmp / "ref")), "");
+}
+
+TEST_F(Mpi, ARankThatHangsStopsTheRunInsteadOfWaitingForever) {
+  std::string cfg = kTinyConfig;
+  cfg.replace(cfg.find("workers = 2"), 11, "workers = 2\nworker_time_limit = 0.5");
+  write_file(tmp / "limited.toml", cfg);
+  const std::string dir = tmp / "hangs";
+  auto env = kMpiEnv;
+  env.push_back("ADAM_TEST_FAULT=hang:9");  // first met in iteration 5, as in the test above
+  const int code = run_mpirun(3, {"evolve", tmp / "limited.toml", "--out", dir, "--quiet", "--no-report"}, tmp / "hangs.log", env);
+  EXPECT_NE(code, 0);
+  const std::string log = read_file(tmp / "hangs.log");
+  EXPECT_NE(log.find("took longer than worker_time_limit"), std::string::npos) << log;
+  const auto saved = evo::Evolution::restore(read_file(dir + "/checkpoint.bin"));
+  ASSERT_TRUE(saved.ok()) << core::format_all(saved.diagnostics());
+  EXPECT_GE(saved->iteration(), 2);
 }
 
 }  // namespace

@@ -30,6 +30,15 @@ TEST_F(AtomicFile, WritesAndReplaces) {
   EXPECT_EQ(files, 1);
 }
 
+TEST(AtomicTempName, OnlyNamesThatWriteFileAtomicLeaves) {
+  EXPECT_TRUE(is_atomic_temp_name("log.csv.tmp.1234"));
+  EXPECT_TRUE(is_atomic_temp_name(".hidden.tmp.7"));
+  EXPECT_FALSE(is_atomic_temp_name("notes.tmp.txt"));
+  EXPECT_FALSE(is_atomic_temp_name("log.csv.tmp."));
+  EXPECT_FALSE(is_atomic_temp_name(".tmp.12"));
+  EXPECT_FALSE(is_atomic_temp_name("log.csv"));
+}
+
 TEST_F(AtomicFile, FailedRenameLeavesTargetAndNoTempFile) {
   // a non-empty directory cannot be replaced by a file, even by root
   const std::string path = dir + "/target";
