@@ -182,15 +182,16 @@ TEST_F(Evolve, CorruptCheckpointIsRefused) {
 TEST_F(Evolve, CrashingAndHangingWorkersAreScoredZeroAndTheRunGoesOn) {
   for (const char* fault : {"crash:3", "hang:4"}) {
     SCOPED_TRACE(fault);
+    // the limit is far above an evaluation, even sanitized on a busy machine: the hang is forever
     std::string cfg = kTinyConfig;
-    cfg.replace(cfg.find("workers = 2"), 11, "workers = 2\nworker_time_limit = 0.5");
+    cfg.replace(cfg.find("workers = 2"), 11, "workers = 2\nworker_time_limit = 3");
     write_file(tmp / "fault.toml", cfg);
     const std::string dir = tmp / (std::string("fault_") + fault[0]);
     const int code = run_adam({"evolve", tmp / "fault.toml", "--out", dir, "--quiet", "--no-report"}, tmp / "fault.log",
                               {std::string("ADAM_TEST_FAULT=") + fault});
     ASSERT_EQ(code, 0) << read_file(tmp / "fault.log");
     const std::string failures = read_file(dir + "/failures.csv");
-    const std::string want = fault[0] == 'c' ? "worker crashed (signal 11)" : "worker timed out after 0.5 s";
+    const std::string want = fault[0] == 'c' ? "worker crashed (signal 11)" : "worker timed out after 3 s";
     EXPECT_NE(failures.find(want), std::string::npos) << failures;
     const auto j = nlohmann::json::parse(read_file(dir + "/run.json"));
     EXPECT_TRUE(j["finished"].get<bool>());

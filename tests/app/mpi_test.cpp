@@ -12,12 +12,12 @@ namespace {
 
 using namespace adam::testing;
 
-// mpirun as root needs the first two; --oversubscribe allows more ranks than cores.
-// Under the sanitizers, OpenMPI's own leaks are told apart by their whole stacks (its
+// mpirun as root needs the first two; --oversubscribe allows more ranks than cores, and
+// idle ranks yield the processor instead of spinning on it. Under the sanitizers, OpenMPI's own leaks are told apart by their whole stacks (its
 // libraries have no frame pointers for the fast unwinder) and components that stay loaded.
 std::vector<std::string> mpi_env() {
   std::vector<std::string> env = {"OMPI_ALLOW_RUN_AS_ROOT=1", "OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1",
-                                  "OMPI_MCA_mca_base_component_disable_dlclose=1"};
+                                  "OMPI_MCA_mca_base_component_disable_dlclose=1", "OMPI_MCA_mpi_yield_when_idle=1"};
   for (const char* var : {"ASAN_OPTIONS", "LSAN_OPTIONS"}) {
     const char* now = std::getenv(var);
     env.push_back(std::string(var) + "=" + (now ? std::string(now) + ":" : "") + "fast_unwind_on_malloc=0");
@@ -91,8 +91,9 @@ TEST_F(Mpi, ADeadRankStopsTheRunWithItsCheckpointIntact) {
 }
 
 TEST_F(Mpi, ARankThatHangsStopsTheRunInsteadOfWaitingForever) {
+  // the limit is far above an evaluation, even sanitized on a busy machine: the hang is forever
   std::string cfg = kTinyConfig;
-  cfg.replace(cfg.find("workers = 2"), 11, "workers = 2\nworker_time_limit = 0.5");
+  cfg.replace(cfg.find("workers = 2"), 11, "workers = 2\nworker_time_limit = 4");
   write_file(tmp / "limited.toml", cfg);
   const std::string dir = tmp / "hangs";
   auto env = kMpiEnv;
@@ -103,7 +104,7 @@ TEST_F(Mpi, ARankThatHangsStopsTheRunInsteadOfWaitingForever) {
   EXPECT_NE(log.find("took longer than worker_time_limit"), std::string::npos) << log;
   const auto saved = evo::Evolution::restore(read_file(dir + "/checkpoint.bin"));
   ASSERT_TRUE(saved.ok()) << core::format_all(saved.diagnostics());
-  EXPECT_GE(saved->iteration(), 2);
+  EXPECT_GE(saved->iteration(), 2) << log;
 }
 
 }  // namespace
