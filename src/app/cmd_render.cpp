@@ -41,7 +41,9 @@ int run_render(const RenderOptions& options, std::ostream& out, std::ostream& er
     err << core::format_all(renderer.diagnostics());
     return kExitInvalid;
   }
-  const auto image = render_still(renderer.value(), loaded->robot, *mode);
+  render::CameraDef camera;
+  camera.mode = *mode;
+  const auto image = render_still(renderer.value(), loaded->robot, camera);
   if (!image) {
     err << core::format_all(image.diagnostics());
     return kExitInvalid;

@@ -3,7 +3,7 @@
 #include <filesystem>
 
 #include "app/movie.h"
-#include "app/scene.h"
+#include "app/still.h"
 #include "core/numbers.h"
 #include "render/shaders.h"
 #include "video/png.h"
@@ -68,17 +68,12 @@ core::Result<StillCamera> StillCamera::create() {
 
 core::Result<std::string> StillCamera::png(const robot::Robot& robot, const robot::Geometry& geometry) {
   // closer and a little higher than the movie's camera: a card shows the body, not the ground
-  const robot::Assembly assembly = robot::assemble(robot, geometry);
-  render::Scene scene = make_scene(robot, assembly.cubes, geometry.edge);
-  render::CameraDef def;
-  def.aspect = static_cast<double>(kStillWidth) / kStillHeight;
-  def.elevation = kStillElevation;
-  def.tilt = kStillTilt;
-  def.margin = kStillMargin;
-  def.min_radius = 2.0 * geometry.edge;
-  render::CameraRig rig(def);
-  scene.camera = rig.update(render::bounding_sphere(scene.cubes), 0.0);
-  auto image = m_renderer.render(scene);
+  render::CameraDef camera;
+  camera.elevation = kStillElevation;
+  camera.tilt = kStillTilt;
+  camera.margin = kStillMargin;
+  camera.min_radius = 2.0 * geometry.edge;
+  auto image = render_still(m_renderer, robot, camera, geometry);
   if (!image) return image.diagnostics();
   return video::encode_png(*image);
 }

@@ -1,5 +1,5 @@
 #pragma once
-// One picture of a robot at rest, as `adam render` draws it.
+// One picture of a robot at rest, as `adam render` and the report's cards draw it.
 
 #include "core/image.h"
 #include "core/result.h"
@@ -10,11 +10,9 @@
 
 namespace adam::app {
 
-/// The camera that frames `scene`'s robot in `mode` for a picture of aspect `aspect`.
-render::Camera frame_robot(const render::Scene& scene, render::CameraMode mode, double aspect);
-
-/// `robot` assembled at rest, drawn by `renderer`.
+/// `robot` assembled at rest, drawn by `renderer` through the camera `camera` describes
+/// (its aspect is taken from the renderer).
 core::Result<core::Image> render_still(render::Renderer& renderer, const robot::Robot& robot,
-                                       render::CameraMode mode, const robot::Geometry& geometry = {});
+                                       render::CameraDef camera, const robot::Geometry& geometry = {});
 
 }  // namespace adam::app

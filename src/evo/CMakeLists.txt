@@ -10,6 +10,7 @@ add_library(adam_evo STATIC
   evaluator.cpp
   bytes.cpp
   robot_codec.cpp
+  job_codec.cpp
   process_pool.cpp
   mpi_evaluator.cpp
   offspring.cpp

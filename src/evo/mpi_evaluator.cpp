@@ -11,8 +11,7 @@
 #include <stdexcept>
 #include <csignal>
 
-#include "evo/bytes.h"
-#include "evo/robot_codec.h"
+#include "evo/job_codec.h"
 
 namespace adam::evo {
 
@@ -75,25 +74,17 @@ std::vector<Evaluation> MpiEvaluator::evaluate(const std::vector<robot::Robot>& 
   // one robot at a time to each idle rank, the next as soon as it answers
   std::size_t next = 0, pending = 0;
   const auto hand_out = [&](int rank) {
-    ByteWriter job;
-    job.u32(static_cast<std::uint32_t>(next));
-    write_robot(job, robots[next]);
-    send(job.bytes(), rank, kJobTag);
+    send(encode_job(static_cast<std::uint32_t>(next), robots[next]), rank, kJobTag);
     ++next;
     ++pending;
   };
   for (int r = 1; r < m_size && next < robots.size(); ++r) hand_out(r);
   while (pending > 0) {
     int source = 0, tag = 0;
-    const std::string reply = receive(MPI_ANY_SOURCE, source, tag);
-    ByteReader in(reply);
-    const std::uint32_t index = in.u32();
-    Evaluation e;
-    e.fitness = in.f64();
-    e.failure = in.str();
-    if (tag != kResultTag || !in.ok() || !in.at_end() || index >= out.size())
+    auto reply = decode_result(receive(MPI_ANY_SOURCE, source, tag));
+    if (tag != kResultTag || !reply || reply->index >= out.size())
       throw std::runtime_error("malformed result from MPI rank " + std::to_string(source));
-    out[index] = std::move(e);
+    out[reply->index] = std::move(reply->evaluation);
     --pending;
     if (next < robots.size()) hand_out(source);
   }
@@ -123,20 +114,14 @@ void serve_mpi_rank(const EvaluateOne& fn, double time_limit) {
   std::signal(SIGALRM, on_evaluation_timeout);
   for (;;) {
     int source = 0, tag = 0;
-    const std::string job = receive(0, source, tag);
+    const std::string bytes = receive(0, source, tag);
     if (tag == kStopTag) return;
-    ByteReader in(job);
-    const std::uint32_t index = in.u32();
-    const robot::Robot robot = read_robot(in);
-    if (!in.ok() || !in.at_end()) throw std::runtime_error("malformed job from MPI rank 0");
+    const auto job = decode_job(bytes);
+    if (!job) throw std::runtime_error("malformed job from MPI rank 0");
     arm_watchdog(time_limit);
-    const Evaluation e = evaluate_guarded(fn, robot);
+    const Evaluation e = evaluate_guarded(fn, job->robot);
     arm_watchdog(0.0);
-    ByteWriter reply;
-    reply.u32(index);
-    reply.f64(e.fitness);
-    reply.str(e.failure);
-    send(reply.bytes(), 0, kResultTag);
+    send(encode_result(job->index, e), 0, kResultTag);
   }
 }
 

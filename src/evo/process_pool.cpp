@@ -17,7 +17,7 @@
 
 #include "core/numbers.h"
 #include "evo/bytes.h"
-#include "evo/robot_codec.h"
+#include "evo/job_codec.h"
 
 namespace adam::evo {
 
@@ -68,16 +68,9 @@ bool read_exact(int fd, char* data, std::size_t size) {
     if (size > kMaxFrame) ::_exit(3);
     std::string frame(size, '\0');
     if (!read_exact(fd, frame.data(), size)) ::_exit(0);
-    ByteReader in(frame);
-    const std::uint32_t index = in.u32();
-    const robot::Robot robot = read_robot(in);
-    if (!in.ok() || !in.at_end()) ::_exit(3);
-    const Evaluation e = evaluate_guarded(fn, robot);
-    ByteWriter out;
-    out.u32(index);
-    out.f64(e.fitness);
-    out.str(e.failure);
-    if (!send_frame(fd, out.bytes())) ::_exit(0);
+    const auto job = decode_job(frame);
+    if (!job) ::_exit(3);
+    if (!send_frame(fd, encode_result(job->index, evaluate_guarded(fn, job->robot)))) ::_exit(0);
   }
 }
 
@@ -220,14 +213,12 @@ std::vector<Evaluation> ProcessPool::evaluate(const std::vector<robot::Robot>& r
       for (auto& w : m_workers) {
         if (next >= n) break;
         if (w.job >= 0) continue;
-        ByteWriter job;
-        job.u32(static_cast<std::uint32_t>(next));
-        write_robot(job, robots[next]);
+        const std::string job = encode_job(static_cast<std::uint32_t>(next), robots[next]);
         const auto send = [&] {
           if (w.pid < 0) start(w);
           w.job = static_cast<long>(next);
           w.deadline = Clock::now() + limit;
-          return send_frame(w.fd, job.bytes());
+          return send_frame(w.fd, job);
         };
         // a worker that is gone before it got the robot (killed while idle) is not the
         // robot's fault: the robot gets one more try with a fresh worker
@@ -273,16 +264,12 @@ std::vector<Evaluation> ProcessPool::evaluate(const std::vector<robot::Robot>& r
           continue;
         }
         if (w.inbox.size() < 4 + std::size_t{size}) continue;
-        ByteReader in(std::string_view(w.inbox).substr(4));
-        const std::uint32_t index = in.u32();
-        Evaluation e;
-        e.fitness = in.f64();
-        e.failure = in.str();
-        if (!in.ok() || !in.at_end() || index != static_cast<std::uint32_t>(w.job)) {
+        auto reply = decode_result(std::string_view(w.inbox).substr(4));
+        if (!reply || reply->index != static_cast<std::uint32_t>(w.job)) {
           lose(w, true, "worker sent a malformed reply");
           continue;
         }
-        results[static_cast<std::size_t>(w.job)] = std::move(e);
+        results[static_cast<std::size_t>(w.job)] = std::move(reply->evaluation);
         ++finished;
         w.job = -1;
         w.inbox.clear();

@@ -13,6 +13,7 @@
 #include <thread>
 
 #include "evo/evolution.h"
+#include "evo/job_codec.h"
 #include "evo/random_robot.h"
 #include "evo_test_util.h"
 
@@ -300,6 +301,27 @@ TEST(ProcessPool, ARunWithCrashingRobotsGoesOn) {
 #if !defined(__SANITIZE_ADDRESS__)
   EXPECT_EQ(a->checkpoint(), b->checkpoint());
 #endif
+}
+
+TEST(JobCodec, JobsAndResultsReadBackExactlyAndMalformedOnesAreRefused) {
+  const robot::Robot robot = robots(1, 5).front();
+  const std::string job = encode_job(7, robot);
+  const auto back = decode_job(job);
+  ASSERT_TRUE(back.has_value());
+  EXPECT_EQ(back->index, 7u);
+  EXPECT_TRUE(robot::identical(back->robot, robot));
+  EXPECT_FALSE(decode_job(std::string_view(job).substr(0, job.size() - 1)).has_value());
+  EXPECT_FALSE(decode_job(job + "x").has_value());
+
+  const Evaluation e{0.1 + 0.2, "worker crashed (signal 11)"};
+  const std::string result = encode_result(3, e);
+  const auto read = decode_result(result);
+  ASSERT_TRUE(read.has_value());
+  EXPECT_EQ(read->index, 3u);
+  EXPECT_EQ(read->evaluation, e);  // the fitness bit for bit
+  EXPECT_FALSE(decode_result(std::string_view(result).substr(0, result.size() - 1)).has_value());
+  EXPECT_FALSE(decode_result(result + "x").has_value());
+  EXPECT_FALSE(decode_result("").has_value());
 }
 
 }  // namespace
