@@ -78,6 +78,7 @@ fuzz: fuzz-build
 bench: build
 	$(BUILD)/tests/bench_sim
 	$(BUILD)/tests/bench_render
+	$(BUILD)/tests/bench_video_memory
 
 clean:
 	rm -rf $(BUILD) $(SANITIZE_BUILD)

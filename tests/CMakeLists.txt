@@ -55,6 +55,8 @@ if(NOT ADAM_SANITIZE AND NOT ADAM_FUZZ)
   target_link_libraries(bench_render PRIVATE adam_flags adam_app benchmark::benchmark_main)
   target_include_directories(bench_render PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   target_compile_definitions(bench_render PRIVATE ADAM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_executable(bench_video_memory bench/video_memory.cpp)
+  target_link_libraries(bench_video_memory PRIVATE adam_flags adam_video)
 endif()
 
 # the script library only for the test that saved robots read back
