@@ -41,7 +41,8 @@ adam_test(app_tests app/cli_test.cpp app/examples_test.cpp app/config_test.cpp a
 add_dependencies(app_tests adam)
 
 set(ADAM_TEST_LIBS adam_sim adam_script)
-adam_test(sim_tests sim/physics_test.cpp sim/episode_test.cpp sim/controller_test.cpp sim/settings_test.cpp)
+adam_test(sim_tests sim/physics_test.cpp sim/episode_test.cpp sim/controller_test.cpp sim/settings_test.cpp
+  sim/ode_messages_test.cpp)
 target_link_libraries(sim_tests PRIVATE PkgConfig::ODE)
 
 # benchmarks: built with the tests, run by `make bench`, never by ctest; sanitizers
