@@ -31,11 +31,12 @@ std::string draw_path_plot(const sim::Trajectory& trajectory, const PathPlot& pl
   const double pw = plot.width - kLeft - kRight;
   const double ph = plot.height - kTop - kBottom;
 
-  // 1. the points, split at the end of settling (that frame belongs to both parts)
+  // 1. the points, split at the end of settling (that frame belongs to both parts). Frame
+  // times are sums of steps: the frame that ends settling may fall a rounding error short.
   std::vector<Point> settle, timed;
   for (const auto& f : trajectory.frames) {
     const Point p{f.com.x(), f.com.y()};
-    if (f.time < trajectory.settle) settle.push_back(p);
+    if (f.time + 1e-9 < trajectory.settle) settle.push_back(p);
     else {
       if (timed.empty() && !settle.empty()) settle.push_back(p);
       timed.push_back(p);

@@ -194,5 +194,14 @@ TEST(PathPlot, EveryFrameIsAVertexAndTheWholePathIsInside) {
   EXPECT_EQ(vertices, 91) << "90 frames, the first timed one shared with settling";
 }
 
+TEST(PathPlot, TheFrameThatEndsSettlingStartsTheTimedPhaseDespiteRounding) {
+  auto t = path_of({{0, 0}, {0, 0}, {0.5, 0}, {1.0, 0}, {1.0, 0.25}}, 2);
+  t.frames[2].time = t.settle - 1e-12;  // a sum of steps a rounding error short
+  XmlDocument doc(com_path_plot(t).svg);
+  ASSERT_TRUE(doc.ok()) << doc.error();
+  EXPECT_EQ(points_of(doc.values(std::string(kSeries) + "[@data-label='timed phase']/@points").at(0)).size(), 3u);
+  EXPECT_EQ(points_of(doc.values(std::string(kSeries) + "[@data-label='settling']/@points").at(0)).size(), 3u);
+}
+
 }  // namespace
 }  // namespace adam::report
