@@ -1,8 +1,9 @@
 #pragma once
 // Evaluation spread over MPI ranks: rank 0 runs the evolution and hands robots out one at
-// a time to ranks 1..N-1, which evaluate them and send the results back; with a single
-// rank, rank 0 evaluates in its own process. Results are stored by the robot's index and
-// cross as bit patterns, so any number of ranks gives the same run as one process.
+// a time to ranks 1..N-1, which evaluate them and send the results back (job_codec.h);
+// an MPI job of a single rank uses worker processes instead. Results are stored by the
+// robot's index and cross as bit patterns, so any number of ranks gives the same run as
+// one process.
 //
 // A rank that dies ends the MPI job (MPI's default error handling); the run's last
 // checkpoint, written atomically after every iteration, is then intact and the run can be

@@ -4,7 +4,7 @@
 // separate processes cannot disturb each other.
 //
 // Each worker is a fork() of the caller, joined to it by a socket pair (a two-way pipe)
-// that carries robots in their binary form (robot_codec.h) one way and results back.
+// that carries jobs one way and results back (job_codec.h), each framed by its length.
 // One robot at a time goes to each idle worker; results are stored by the robot's index.
 // A worker that dies (a crash, an exit) or takes longer than the time limit (it is then
 // killed) is replaced, and its robot scores 0 with the reason, e.g.
