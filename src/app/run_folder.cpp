@@ -34,12 +34,10 @@ nlohmann::json machine() {
 
 core::Result<bool> write(const std::string& path, const std::string& text) { return write_text_file(path, text); }
 
-}  // namespace
-
-namespace {
 bool is_stale_temp(const fs::directory_entry& e) {
   return e.is_regular_file() && core::is_atomic_temp_name(e.path().filename().string());
 }
+
 }  // namespace
 
 std::string zero_padded(std::uint64_t v, int width) {

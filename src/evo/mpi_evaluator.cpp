@@ -5,11 +5,10 @@
 #include <unistd.h>
 
 #include <chrono>
-#include <cstdlib>
-#include <thread>
-#include <deque>
-#include <stdexcept>
 #include <csignal>
+#include <cstdlib>
+#include <stdexcept>
+#include <thread>
 
 #include "evo/job_codec.h"
 

@@ -2,7 +2,10 @@
 // physics): how much of a report's memory the H.264 encoder takes by itself.
 //   bench_video_memory [WIDTHxHEIGHT] [FRAMES]     (default: 640x480 330, the report's movie)
 
+#include <unistd.h>
+
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <string>
 
@@ -29,7 +32,9 @@ int main(int argc, char** argv) {
   }
   if (argc > 2) frames = std::stoi(argv[2]);
   std::printf("libraries loaded        %7.1f MB\n", peak_mb());
-  auto writer = adam::video::VideoWriter::open("/tmp/bench_video_memory.mp4", def);
+  const std::string target =
+      (std::filesystem::temp_directory_path() / ("bench_video_memory." + std::to_string(::getpid()) + ".mp4")).string();
+  auto writer = adam::video::VideoWriter::open(target, def);
   if (!writer) {
     std::fprintf(stderr, "cannot open the movie\n");
     return 1;
