@@ -54,19 +54,29 @@ TEST_F(Faults, PhysicsThatBlowsUpScoresZeroWithItsReason) {
 TEST_F(Faults, KilledAtTwentyMomentsAndResumedEveryTimeEndsTheSame) {
   const auto started_at = std::chrono::steady_clock::now();
   const auto reference = comparable_files(reference_run());
-  const double length = std::chrono::duration<double>(std::chrono::steady_clock::now() - started_at).count();
-  // one random moment in each twentieth of the run's own length: starting up, the
-  // baselines, every iteration, the end
+  double length = std::chrono::duration<double>(std::chrono::steady_clock::now() - started_at).count();
+  // one random moment in each twentieth of the run's length: starting up, the baselines,
+  // every iteration, the end. Every kill must land while the run is going: when a run
+  // ends first (the machine got less busy than when the reference was timed), the
+  // length is shortened and the trial tried again.
   std::mt19937 random(20);
   std::uniform_real_distribution<double> within(0.0, 1.0);
-  int interrupted = 0;
+  int retries = 0;
   for (int trial = 0; trial < 20; ++trial) {
     SCOPED_TRACE(trial);
     const std::string dir = tmp / ("kill" + std::to_string(trial));
-    const pid_t pid = start_adam({"evolve", tmp / "tiny.toml", "--out", dir, "--quiet", "--no-report"}, tmp / "kill.log");
-    std::this_thread::sleep_for(std::chrono::duration<double>(length * (trial + within(random)) / 20.0));
-    kill(pid, SIGKILL);
-    if (wait_adam(pid) == 128 + SIGKILL) ++interrupted;
+    const double fraction = (trial + within(random)) / 20.0;
+    for (;;) {
+      const pid_t pid = start_adam({"evolve", tmp / "tiny.toml", "--out", dir, "--quiet", "--no-report"}, tmp / "kill.log");
+      std::this_thread::sleep_for(std::chrono::duration<double>(length * fraction));
+      kill(pid, SIGKILL);
+      const int code = wait_adam(pid);
+      if (code == 128 + SIGKILL) break;
+      ASSERT_EQ(code, 0) << read_file(tmp / "kill.log");
+      ASSERT_LT(++retries, 40) << "the runs keep ending before their kills";
+      length *= 0.8;
+      fs::remove_all(dir);
+    }
     // resume what was saved; a kill before the config was written left no run at all
     const bool started = fs::exists(dir + "/config.toml");
     const std::vector<std::string> again = started ? std::vector<std::string>{"evolve", "--resume", dir, "--quiet", "--no-report"}
@@ -75,8 +85,6 @@ TEST_F(Faults, KilledAtTwentyMomentsAndResumedEveryTimeEndsTheSame) {
     ASSERT_EQ(run_adam(again, tmp / "again.log"), 0) << read_file(tmp / "again.log");
     EXPECT_EQ(differences(comparable_files(dir), reference), "");
   }
-  // a run may come out a little faster than the reference and end before its kill
-  EXPECT_GE(interrupted, 15) << "only " << interrupted << " of 20 kills came before the run ended";
 }
 
 TEST_F(Faults, AFullDiskStopsTheRunWithItsLastCheckpointIntact) {
