@@ -4,6 +4,7 @@ pkg_check_modules(ODE REQUIRED IMPORTED_TARGET GLOBAL ode)
 # the only library that includes ODE
 add_library(adam_sim STATIC
   settings.cpp
+  condition.cpp
   controller.cpp
   episode.cpp
   detail/body_plan.cpp

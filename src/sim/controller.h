@@ -20,28 +20,42 @@ struct HingeControl {
 /// settling; during settling (tau < 0) the target is theta0.
 double target_angle(const HingeControl& c, double tau);
 
-/// Powered: T = alpha (theta_target - theta) - beta omega, clamped to +-torque_limit.
+/// The torque range of the servo turning at `rate`: a DC motor's torque-speed line, full
+/// torque_limit T_s at stall and nothing at the no-load speed_limit w0 in the direction of
+/// motion; braking against the motion it gives up to T_s:
+///   lo = clamp(-T_s (1 + w/w0), -T_s, T_s),  hi = clamp(T_s (1 - w/w0), -T_s, T_s).
+struct TorqueRange {
+  double lo = 0.0;  ///< N·m
+  double hi = 0.0;  ///< N·m
+};
+TorqueRange servo_range(double rate, const Settings& s);
+
+/// Powered: the PD law T = alpha (theta_target - theta) - beta omega inside the servo's
+/// range, clamp(T, lo(omega), hi(omega)).
 double powered_torque(double target, double angle, double rate, const Settings& s);
 
 /// Elastic: T = -k (theta - theta0) - c omega.
 double elastic_torque(double rest, double angle, double rate, const Settings& s);
 
-/// The same laws as ODE's hinge motor sees them. A motor with target velocity v, force
-/// limit F and CFM 1/d applies the torque d (v - omega') clamped to +-F, with omega' the
-/// velocity at the end of the step. So beta (theta_t - theta)·alpha/beta - beta omega' is
-/// the PD law with its damping taken implicitly: stable for the small inertias of single
-/// cubes, where an explicit damper of the same beta oscillates. `torque` is an explicit
-/// part added on top (the spring of an elastic hinge without damping).
+/// A law as ODE's hinge motor runs it. A motor with target velocity v, force limit F and
+/// constraint force mixing 1/g applies the torque clamp(g (v - omega'), -F, F), with omega'
+/// the rate at the end of the step: a damper taken implicitly, stable for the small
+/// inertias of single cubes, where an explicit damper of the same size oscillates.
+/// `torque` is an explicit part added on top (the spring of an elastic hinge without
+/// damping).
 struct MotorCommand {
-  double velocity = 0.0;    ///< rad/s
-  double max_torque = 0.0;  ///< N·m
+  double velocity = 0.0;    ///< rad/s, v
+  double gain = 0.0;        ///< N·m·s/rad, g; 0 for none
+  double max_torque = 0.0;  ///< N·m, F
   double torque = 0.0;      ///< N·m, applied explicitly
 };
 
-/// The powered motor's target velocity is also held within +-speed_limit, as a servo's
-/// top speed: far from its target a hinge turns at that speed instead of snapping there
-/// in one step (and through its stop, which ODE only checks at the start of a step).
-MotorCommand powered_motor(double target, double angle, const Settings& s);
+/// The powered law for one step. Where the PD torque at the current rate lies inside the
+/// servo's range, the motor is the PD law with its damping implicit (v = alpha e / beta,
+/// g = beta, e = theta_target - theta); above the range it is the torque-speed line
+/// itself, T_s (1 - omega'/w0) (v = w0, g = T_s / w0), below it the mirrored line
+/// (v = -w0); F = T_s in all three.
+MotorCommand powered_motor(double target, double angle, double rate, const Settings& s);
 MotorCommand elastic_motor(double rest, double angle, double rate, const Settings& s);
 
 }  // namespace adam::sim

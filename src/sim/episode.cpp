@@ -46,6 +46,23 @@ Check check_sane(const detail::World& w) {
   return {};
 }
 
+// the assembly turned by `deg` about the vertical through the origin
+robot::Assembly turned(robot::Assembly a, double deg) {
+  const core::Pose by{core::rotation_about(core::Vec3::UnitZ(), deg), core::Vec3::Zero()};
+  for (auto& p : a.modules) p = by * p;
+  for (auto& p : a.cubes) p = by * p;
+  a.com = by.apply(a.com);
+  return a;
+}
+
+// deg, farthest any hinge is past its stop now (0 when none is)
+double stop_excess(const detail::World& w) {
+  double out = 0;
+  for (std::size_t j = 0; j < w.hinges().size(); ++j)
+    out = std::max(out, core::rad_to_deg(std::fabs(w.hinge_angle(static_cast<int>(j)))) - robot::kMaxAngle);
+  return out;
+}
+
 void record_frame(const detail::World& w, double t, Trajectory& out) {
   out.frames.push_back({t, w.cube_poses(), w.com()});
 }
@@ -65,12 +82,21 @@ const char* stop_name(Stop stop) {
 
 EpisodeResult simulate(const robot::Robot& robot, const Settings& settings, const Recording* record,
                        Trajectory* trajectory) {
+  return simulate(robot, settings, Condition{}, record, trajectory);
+}
+
+EpisodeResult simulate(const robot::Robot& robot, const Settings& nominal, const Condition& condition,
+                       const Recording* record, Trajectory* trajectory) {
   detail::ensure_ode_initialized();
   detail::MessageCapture messages;
   // NOTE: QuickStep's constraint order comes from this process-global seed
-  dRandSetSeed(0);
+  dRandSetSeed(condition.solver_seed);
+  const Settings settings = apply(nominal, condition);
   const robot::Geometry geometry{settings.cube_size, settings.cube_mass};
-  detail::World world(robot, robot::assemble(robot, geometry), settings);
+  robot::Assembly assembly = robot::assemble(robot, geometry);
+  if (condition.heading != 0) assembly = turned(assembly, condition.heading);
+  detail::World world(robot, assembly, settings,
+                      condition.exact_solver ? detail::Solver::exact : detail::Solver::quick);
 
   const long settle_steps = std::lround(settings.settle / settings.dt);
   const long total_steps = settle_steps + std::lround(settings.seconds / settings.dt);
@@ -89,12 +115,14 @@ EpisodeResult simulate(const robot::Robot& robot, const Settings& settings, cons
     world.step_controlled(static_cast<double>(k) * settings.dt);
     const double t = static_cast<double>(k + 1) * settings.dt;
     r.steps = k + 1;
+    r.max_sink = std::max(r.max_sink, world.ground_depth());
     const Check c = check_sane(world);
     if (c.stop != Stop::completed) {
       r.stop = c.stop;
       r.reason = c.reason + " at t = " + core::format_fixed(t, 3) + " s";
       break;
     }
+    r.max_stop_excess = std::max(r.max_stop_excess, stop_excess(world));
     const core::Vec3 now = world.com();
     if (k + 1 > settle_steps) r.path_length += std::hypot(now.x() - com.x(), now.y() - com.y());
     if (k + 1 == settle_steps) r.start_com = now;

@@ -9,6 +9,7 @@
 
 #include "core/math.h"
 #include "robot/robot.h"
+#include "sim/condition.h"
 #include "sim/settings.h"
 #include "sim/trajectory.h"
 
@@ -25,6 +26,8 @@ struct EpisodeResult {
   double path_length = 0.0;  ///< m, horizontal length of the COM's path in the timed phase
   double mean_speed = 0.0;   ///< m/s, distance / seconds
   double max_height = 0.0;   ///< m, highest COM over the whole episode
+  double max_sink = 0.0;     ///< m, deepest any cube went into the ground over the whole episode
+  double max_stop_excess = 0.0;  ///< deg, farthest any hinge went past its +-90 degree stop
   long steps = 0;            ///< physics steps taken
   Stop stop = Stop::completed;
   std::string reason;        ///< why it stopped early; empty when completed
@@ -45,5 +48,10 @@ struct Recording {
 /// whole episode, settling included.
 EpisodeResult simulate(const robot::Robot& robot, const Settings& settings, const Recording* record = nullptr,
                        Trajectory* trajectory = nullptr);
+
+/// The same under `condition` (which must pass check()): the nominal condition gives
+/// exactly the episode above.
+EpisodeResult simulate(const robot::Robot& robot, const Settings& settings, const Condition& condition,
+                       const Recording* record = nullptr, Trajectory* trajectory = nullptr);
 
 }  // namespace adam::sim

@@ -101,7 +101,7 @@ TEST(Episode, DistanceIsMeasuredFromTheEndOfSettling) {
   EXPECT_DOUBLE_EQ(r.seconds, 4.0);
   EXPECT_GE(r.path_length, r.distance);
   EXPECT_NEAR(r.mean_speed, r.distance / 4, 1e-12);
-  EXPECT_EQ(r.steps, 500);
+  EXPECT_EQ(r.steps, std::lround((s.settle + s.seconds) / s.dt));
 }
 
 // every hand-made example locomotes: 0.2 m or more in 10 s, in a steady direction

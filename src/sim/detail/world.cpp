@@ -1,6 +1,7 @@
 #include "sim/detail/world.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 #include "sim/detail/ode_setup.h"
@@ -37,20 +38,19 @@ Pose pose_of(dBodyID body) {
   return {from_ode(dBodyGetRotation(body)), Vec3(p[0], p[1], p[2])};
 }
 
-World::World(const robot::Robot& robot, const robot::Assembly& assembly, const Settings& settings)
-    : m_settings(settings) {
+World::World(const robot::Robot& robot, const robot::Assembly& assembly, const Settings& settings, Solver solver)
+    : m_settings(settings), m_solver(solver) {
   ensure_ode_initialized();
   m_world = dWorldCreate();
   dWorldSetGravity(m_world, 0, 0, -settings.gravity);
-  dWorldSetERP(m_world, 0.2);
-  dWorldSetCFM(m_world, 1e-6);
-  dWorldSetContactSurfaceLayer(m_world, 0.0005);
-  dWorldSetContactMaxCorrectingVel(m_world, 1.0);
+  dWorldSetERP(m_world, settings.joint_erp);
+  dWorldSetCFM(m_world, settings.joint_cfm);
+  dWorldSetContactSurfaceLayer(m_world, settings.contact_layer);
+  dWorldSetContactMaxCorrectingVel(m_world, settings.max_correcting_velocity);
   dWorldSetQuickStepNumIterations(m_world, settings.solver_iterations);
   dWorldSetAutoDisableFlag(m_world, 0);
   m_space = dHashSpaceCreate(nullptr);
   m_contact_group = dJointGroupCreate(0);
-  m_ground = dCreatePlane(m_space, 0, 0, 1, 0);
 
   const BodyPlan plan = plan_bodies(robot);
   const double edge = settings.cube_size;
@@ -110,11 +110,6 @@ World::World(const robot::Robot& robot, const robot::Assembly& assembly, const S
     dJointAttach(j, body(h.body_b), body(h.body_a));
     dJointSetHingeAnchor(j, frame.position.x(), frame.position.y(), frame.position.z());
     dJointSetHingeAxisOffset(j, axis.x(), axis.y(), axis.z(), -rest);
-    dJointSetHingeParam(j, dParamLoStop, -core::kPi / 2);
-    dJointSetHingeParam(j, dParamHiStop, core::kPi / 2);
-    // the motor row is the controller's damper: its force is (velocity - rate) / CFM
-    const double damping = m.kind == robot::Kind::powered ? settings.motor_damping : settings.elastic_damping;
-    if (damping > 0) dJointSetHingeParam(j, dParamCFM, 1.0 / damping);
     Hinge hinge;
     hinge.module = h.module;
     hinge.joint = j;
@@ -140,19 +135,13 @@ void World::step_controlled(double t) {
     const double rate = dJointGetHingeAngleRate(h.joint);
     const bool powered = h.control.kind == robot::Kind::powered;
     const double target = powered ? target_angle(h.control, tau) : h.control.rest;
-    // ODE drives a motor that sits on a stop with its full force limit, whatever the
-    // law asks; there the law is applied as a plain torque and the motor is off
-    const bool at_stop = angle <= -core::kPi / 2 || angle >= core::kPi / 2;
-    if (at_stop) {
-      dJointSetHingeParam(h.joint, dParamFMax, 0);
-      dJointAddHingeTorque(h.joint, powered ? powered_torque(target, angle, rate, m_settings)
-                                            : elastic_torque(target, angle, rate, m_settings));
-      continue;
-    }
-    const MotorCommand c = powered ? powered_motor(target, angle, m_settings)
+    const MotorCommand c = powered ? powered_motor(target, angle, rate, m_settings)
                                    : elastic_motor(target, angle, rate, m_settings);
-    dJointSetHingeParam(h.joint, dParamVel, c.velocity);
-    dJointSetHingeParam(h.joint, dParamFMax, c.max_torque);
+    // the motor row is the law's damper: its torque is gain (velocity - rate')
+    const bool on = c.gain > 0 && c.max_torque > 0;
+    dJointSetHingeParam(h.joint, dParamVel, on ? c.velocity : 0.0);
+    dJointSetHingeParam(h.joint, dParamFMax, on ? c.max_torque : 0.0);
+    if (on) dJointSetHingeParam(h.joint, dParamCFM, 1.0 / c.gain);
     if (c.torque != 0) dJointAddHingeTorque(h.joint, c.torque);
   }
   step();
@@ -160,8 +149,12 @@ void World::step_controlled(double t) {
 
 void World::step() {
   m_contacts = 0;
+  m_ground_depth = 0;
   dSpaceCollide(m_space, this, &World::near_callback);
-  dWorldQuickStep(m_world, m_settings.dt);
+  collide_ground();
+  collide_stops();
+  if (m_solver == Solver::exact) dWorldStep(m_world, m_settings.dt);
+  else dWorldQuickStep(m_world, m_settings.dt);
   dJointGroupEmpty(m_contact_group);
 }
 
@@ -171,19 +164,124 @@ void World::collide(dGeomID a, dGeomID b) {
   dBodyID ba = dGeomGetBody(a);
   dBodyID bb = dGeomGetBody(b);
   // no contacts inside a body, nor between the two sides of one hinge
-  if (ba == bb) return;
-  if (ba && bb && dAreConnectedExcluding(ba, bb, dJointTypeContact)) return;
+  if (ba == bb || dAreConnectedExcluding(ba, bb, dJointTypeContact)) return;
   dContact contacts[kMaxContactsPerPair];
   const int n = dCollide(a, b, kMaxContactsPerPair, &contacts[0].geom, sizeof(dContact));
   for (int i = 0; i < n; ++i) {
     dSurfaceParameters& s = contacts[i].surface;
     s.mode = dContactApprox1 | dContactSoftERP | dContactSoftCFM;
-    s.mu = m_settings.friction;
-    s.soft_erp = 0.2;
-    s.soft_cfm = 1e-5;
+    s.mu = m_settings.self_friction;
+    s.soft_erp = m_settings.contact_erp;
+    s.soft_cfm = m_settings.contact_cfm;
     dJointID c = dJointCreateContact(m_world, m_contact_group, &contacts[i]);
     dJointAttach(c, ba, bb);
     ++m_contacts;
+  }
+}
+
+// Every cube corner below the ground, or near enough to reach it within this step, gets a
+// contact. One still above it is speculative: the contact lets it approach at gap/dt and
+// no faster (dContactMotionN = -gap/dt), so a falling cube lands on the ground instead of
+// sinking into it by its speed times dt before any contact exists; while the corner
+// stays clear, the contact pushes nothing and, with Approx1, holds no friction.
+void World::collide_ground() {
+  const double half = m_settings.cube_size / 2;
+  const double dt = m_settings.dt;
+  const double fall = m_settings.gravity * dt * dt;
+  for (dGeomID g : m_geoms) {
+    dBodyID b = dGeomGetBody(g);
+    const dReal* p = dGeomGetPosition(g);
+    const dReal* r = dGeomGetRotation(g);
+    const dReal* v = dBodyGetLinearVel(b);
+    const dReal* w = dBodyGetAngularVel(b);
+    // a cube whose lowest corner cannot reach the ground this step needs no test
+    const double extent = half * (std::fabs(r[8]) + std::fabs(r[9]) + std::fabs(r[10]));
+    const double spin = std::sqrt(w[0] * w[0] + w[1] * w[1] + w[2] * w[2]);
+    const double reach = 2 * (std::max(0.0, -v[2]) * dt + spin * 2 * half * dt + fall);
+    if (p[2] - extent > reach) continue;
+    for (int k = 0; k < 8; ++k) {
+      const double sx = (k & 1) ? half : -half, sy = (k & 2) ? half : -half, sz = (k & 4) ? half : -half;
+      const double x = p[0] + r[0] * sx + r[1] * sy + r[2] * sz;
+      const double y = p[1] + r[4] * sx + r[5] * sy + r[6] * sz;
+      const double z = p[2] + r[8] * sx + r[9] * sy + r[10] * sz;
+      dVector3 pv;
+      dBodyGetPointVel(b, x, y, z, pv);
+      if (z >= 2 * (std::max(0.0, -pv[2]) * dt + fall)) continue;
+      dContact c{};
+      c.geom.pos[0] = x;
+      c.geom.pos[1] = y;
+      c.geom.pos[2] = z;
+      c.geom.normal[2] = 1;
+      c.geom.g1 = g;
+      c.surface.mode = dContactApprox1 | dContactSoftERP | dContactSoftCFM;
+      c.surface.mu = m_settings.friction;
+      c.surface.soft_erp = m_settings.contact_erp;
+      c.surface.soft_cfm = m_settings.contact_cfm;
+      // friction's two directions along and across the corner's sliding, not the world's
+      // x and y: Approx1 bounds each by mu N, a box that would favour headings at 45 deg
+      const double slide = std::hypot(pv[0], pv[1]);
+      if (slide > 1e-9) {
+        c.surface.mode |= dContactFDir1;
+        c.fdir1[0] = pv[0] / slide;
+        c.fdir1[1] = pv[1] / slide;
+      }
+      if (z > 0) {
+        c.surface.mode |= dContactMotionN;
+        c.surface.motionN = -z / dt;
+      } else {
+        c.geom.depth = -z;
+        m_ground_depth = std::max(m_ground_depth, -z);
+      }
+      dJointAttach(dJointCreateContact(m_world, m_contact_group, &c), b, nullptr);
+      ++m_contacts;
+    }
+  }
+}
+
+// The stops at +-90 degrees are contacts too: one frictionless row between the two sides
+// of a hinge, on a lever of 1 m, so that its "depth" is the angle past the stop in rad
+// and its force the stop's torque in N·m. Near a stop it is speculative like a ground
+// contact: the hinge may close the gap to the stop within the step and no more, so a
+// hinge turning at w passes its stop by ~0 instead of w dt. ODE's own stops act only once
+// a hinge is past them, and while one is active ODE replaces the motor by a fixed torque.
+void World::collide_stops() {
+  const double dt = m_settings.dt;
+  for (const Hinge& h : m_hinges) {
+    const double angle = dJointGetHingeAngle(h.joint);
+    const double rate = dJointGetHingeAngleRate(h.joint);
+    const double reach = 2 * dt * (std::fabs(rate) + m_settings.speed_limit);
+    const double hi_gap = core::kPi / 2 - angle, lo_gap = angle + core::kPi / 2;
+    const bool hi = hi_gap < reach && rate >= -m_settings.speed_limit;
+    const bool lo = lo_gap < reach && rate <= m_settings.speed_limit;
+    if (!hi && !lo) continue;
+    dVector3 anchor, axis, radial, other;
+    dJointGetHingeAnchor(h.joint, anchor);
+    dJointGetHingeAxis(h.joint, axis);
+    dPlaneSpace(axis, radial, other);
+    dVector3 tangent;  // axis x radial: the way the lever's end moves as the angle grows
+    dCalcVectorCross3(tangent, axis, radial);
+    for (int side = 0; side < 2; ++side) {
+      if ((side == 0 && !hi) || (side == 1 && !lo)) continue;
+      const double gap = side == 0 ? hi_gap : lo_gap;
+      const double sign = side == 0 ? -1.0 : 1.0;  // the normal opposes the motion into the stop
+      dContact c{};
+      for (int k = 0; k < 3; ++k) {
+        c.geom.pos[k] = anchor[k] + radial[k];
+        c.geom.normal[k] = sign * tangent[k];
+      }
+      c.surface.mode = dContactSoftERP | dContactSoftCFM;
+      c.surface.mu = 0;
+      c.surface.soft_erp = m_settings.stop_erp;
+      c.surface.soft_cfm = m_settings.stop_cfm;
+      if (gap > 0) {
+        c.surface.mode |= dContactMotionN;
+        c.surface.motionN = -gap / dt;
+      } else {
+        c.geom.depth = -gap;
+      }
+      dJointAttach(dJointCreateContact(m_world, m_contact_group, &c), dJointGetBody(h.joint, 0),
+                   dJointGetBody(h.joint, 1));
+    }
   }
 }
 

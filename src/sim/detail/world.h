@@ -1,9 +1,10 @@
 #pragma once
 // An ODE world built from an assembled robot: one body per group of rigidly joined cubes
-// (box geoms at their cube offsets), a hinge joint with stops at +-90 degrees for every
-// powered and elastic module, an infinite ground plane with Coulomb friction, and
-// contacts between any two bodies that are not the same body nor the two sides of one
-// hinge. The World owns its ODE world, space and contact group.
+// (box geoms at their cube offsets), a hinge joint for every powered and elastic module
+// with stops at +-90 degrees, the ground z = 0 with Coulomb friction, and contacts between
+// any two bodies that are not the same body nor the two sides of one hinge. Ground
+// contacts and stops are rows made each step, speculative near their limits (see
+// docs/physics.md). The World owns its ODE world, space and contact group.
 //
 // NOTE: determinism. dWorldQuickStep reorders constraints with ODE's process-global
 // random seed; the episode calls dRandSetSeed before building a World, and no two
@@ -28,17 +29,22 @@ struct Hinge {
   HingeControl control;
 };
 
+/// ODE's iterative solver (dWorldQuickStep) or its exact one (dWorldStep, a dense LCP whose
+/// cost grows with the cube of the constraint rows).
+enum class Solver { quick, exact };
+
 class World {
  public:
   /// Bodies at the poses of `assembly` (usually robot::assemble(robot, ...)), at rest.
-  World(const robot::Robot& robot, const robot::Assembly& assembly, const Settings& settings);
+  World(const robot::Robot& robot, const robot::Assembly& assembly, const Settings& settings,
+        Solver solver = Solver::quick);
   ~World();
   World(const World&) = delete;
   World& operator=(const World&) = delete;
 
   /// Applies the hinge controllers for time `t` (s since the episode start), then one step.
   void step_controlled(double t);
-  /// Collision, one QuickStep of dt, contacts cleared; no control.
+  /// Collision, one solver step of dt, contacts cleared; no control.
   void step();
 
   int nbody() const { return static_cast<int>(m_bodies.size()); }
@@ -56,16 +62,20 @@ class World {
   /// Lowest z of any cube corner.
   double lowest_point() const;
   int contact_count() const { return m_contacts; }
+  /// m, deepest penetration of a cube into the ground at the start of the last step.
+  double ground_depth() const { return m_ground_depth; }
 
  private:
   static void near_callback(void* data, dGeomID a, dGeomID b);
   void collide(dGeomID a, dGeomID b);
+  void collide_ground();
+  void collide_stops();
 
   Settings m_settings;
+  Solver m_solver = Solver::quick;
   dWorldID m_world = nullptr;
   dSpaceID m_space = nullptr;
   dJointGroupID m_contact_group = nullptr;
-  dGeomID m_ground = nullptr;
   std::vector<dBodyID> m_bodies;               ///< (nbody)
   std::vector<double> m_body_mass;             ///< (nbody) kg
   std::vector<int> m_cube_body;                ///< (ncube)
@@ -74,6 +84,7 @@ class World {
   std::vector<Hinge> m_hinges;                 ///< (nhinge)
   double m_total_mass = 0.0;
   int m_contacts = 0;                          ///< contact joints made in the last step
+  double m_ground_depth = 0.0;                 ///< m, deepest ground contact of the last step
 };
 
 core::Pose pose_of(dBodyID body);
