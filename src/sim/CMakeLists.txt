@@ -7,6 +7,7 @@ add_library(adam_sim STATIC
   condition.cpp
   controller.cpp
   episode.cpp
+  verify.cpp
   detail/body_plan.cpp
   detail/ode_setup.cpp
   detail/world.cpp)

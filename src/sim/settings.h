@@ -16,7 +16,7 @@ struct Settings {
   double dt = 0.005;              ///< s, fixed step, in [0.0005, 0.02]
   double gravity = 9.81;          ///< m/s^2, in [0, 100]
   double friction = 1.0;          ///< Coulomb coefficient with the ground, in [0, 10]
-  double self_friction = 1.0;     ///< Coulomb coefficient between two parts of the robot, in [0, 10]
+  double self_friction = 0.3;     ///< Coulomb coefficient between two parts of the robot, in [0, 10]
   double motor_stiffness = 15.0;   ///< alpha, N·m/rad, powered hinges, in [0, 100]
   double motor_damping = 0.24;    ///< beta, N·m·s/rad, powered hinges, in [0.001, 10]
   double torque_limit = 1.5;      ///< N·m, stall torque of powered hinges, in [0, 100]

@@ -2,11 +2,12 @@
 // prints, per robot, one tab-separated line: name, distance (m), deepest sink into the
 // ground (mm), farthest past a hinge stop (deg), steps, processor seconds, steps per
 // processor second, real-time factor (the fastest of --repeat runs), and how the episode
-// ended. tests/bench/convergence.sh runs it
-// over the grids of docs/physics.md.
+// ended. With --verify, per robot instead: name, nominal distance, verdict, worst ratio,
+// the condition that broke it, processor seconds, and each condition's ratio.
+// tests/bench/convergence.py runs it over the grids of docs/physics.md.
 //
 //   bench_physics [--set KEY=VALUE]... [--seed N] [--heading DEG] [--friction-scale F]
-//                 [--exact] [--divisor N] [--repeat N] ROBOT.adam...
+//                 [--exact] [--divisor N] [--repeat N] [--verify] ROBOT.adam...
 
 #include <algorithm>
 #include <ctime>
@@ -21,6 +22,7 @@
 #include "core/numbers.h"
 #include "script/script.h"
 #include "sim/episode.h"
+#include "sim/verify.h"
 
 namespace {
 
@@ -29,7 +31,7 @@ using namespace adam;
 [[noreturn]] void usage(const std::string& why) {
   std::cerr << "bench_physics: " << why << "\n"
             << "usage: bench_physics [--set KEY=VALUE]... [--seed N] [--heading DEG] [--friction-scale F]"
-               " [--exact] [--divisor N] [--repeat N] ROBOT.adam...\n";
+               " [--exact] [--divisor N] [--repeat N] [--verify] ROBOT.adam...\n";
   std::exit(2);
 }
 
@@ -63,6 +65,7 @@ int main(int argc, char** argv) {
   sim::Settings settings;
   sim::Condition condition;
   int repeat = 1;
+  bool verifying = false;
   std::vector<std::string> files;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -77,6 +80,7 @@ int main(int argc, char** argv) {
     else if (a == "--exact") condition.exact_solver = true;
     else if (a == "--divisor") condition.step_divisor = static_cast<int>(number(value(), a));
     else if (a == "--repeat") repeat = static_cast<int>(number(value(), a));
+    else if (a == "--verify") verifying = true;
     else if (a.rfind("--", 0) == 0) usage("unknown option " + a);
     else files.push_back(a);
   }
@@ -95,6 +99,15 @@ int main(int argc, char** argv) {
     }
     // processor time, the least of the repeats: on a shared machine others only ever
     // slow a run down, and wall time counts their share too
+    if (verifying) {
+      const double start = cpu_seconds();
+      const sim::Verification v = sim::verify(loaded->robot, settings);
+      std::printf("%s\t%.4f\t%s\t%.3f\t%s\t%.1f", loaded->robot.name.c_str(), v.nominal, sim::verdict_name(v),
+                  v.worst_ratio, v.broken_by.empty() ? "-" : v.broken_by.c_str(), cpu_seconds() - start);
+      for (const auto& c : v.conditions) std::printf("\t%s=%.3f", c.name.c_str(), c.ratio);
+      std::printf("\n");
+      continue;
+    }
     sim::EpisodeResult r;
     double wall = 1e30;
     for (int k = 0; k < repeat; ++k) {
