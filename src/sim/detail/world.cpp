@@ -225,6 +225,9 @@ void World::collide_ground() {
         c.fdir1[0] = pv[0] / slide;
         c.fdir1[1] = pv[1] / slide;
       }
+      // the exact solver bounds friction by the normal forces of the problem solved
+      // without friction first, so a speculative contact, idle there, would get none
+      if (z > 0 && m_solver == Solver::exact) continue;
       if (z > 0) {
         c.surface.mode |= dContactMotionN;
         c.surface.motionN = -z / dt;
