@@ -26,14 +26,11 @@ struct Settings {
   double cube_size = 0.06;        ///< m, cube edge L, in [0.01, 1]
   double cube_mass = 0.15;        ///< kg per cube, in [0.01, 100]
   int solver_iterations = 20;     ///< QuickStep iterations, in [1, 1000]
-  double contact_erp = 0.2;       ///< share of a contact's penetration removed per step, in [0, 1]
-  double contact_cfm = 1e-5;      ///< contact softness, m/(N·s) per step, in [0, 1]
-  double contact_layer = 0.0005;  ///< m, penetration left uncorrected, in [0, 0.01]
-  double max_correcting_velocity = 1.0;  ///< m/s, fastest a penetration is pushed out, in [0, 100]
-  double joint_erp = 0.2;         ///< share of a hinge's misalignment removed per step, in [0, 1]
-  double joint_cfm = 1e-6;        ///< softness of the hinges, in [0, 1]
-  double stop_erp = 0.2;          ///< share of a hinge's overshoot past its stop removed per step, in [0, 1]
-  double stop_cfm = 1e-6;         ///< softness of the hinge stops, in [0, 1]
+  double contact_erp = 0.5;       ///< share of a contact's penetration removed per step, in [0, 1]
+  double contact_cfm = 1e-5;      ///< m/(N·s), contact softness, 1/(dt k_p + k_d), in [0, 1]
+  double contact_layer = 0.0001;  ///< m, penetration left uncorrected, in [0, 0.01]
+  double stop_erp = 0.8;          ///< share of a hinge's overshoot past its stop removed per step, in [0, 1]
+  double stop_cfm = 1e-4;         ///< rad/(N·m·s), softness of the hinge stops, in [0, 1]
 };
 
 /// One setting as the config file knows it.

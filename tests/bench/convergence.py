@@ -7,8 +7,8 @@ settings and prints, per variant, how far each robot's distance is from its refe
 farthest a hinge went past its stop, and the simulation speed. Every number comes from
 build/tests/bench_physics (tests/bench/physics_study.cpp).
 
-  tests/bench/convergence.py [--robots DIR]... [--table dt|iterations|seed|contacts|all]
-                             [--set KEY=VALUE]... [--repeat N] [--per-robot]
+  tests/bench/convergence.py [--robots DIR]... [--no-examples] [--per-robot]
+                             [--table dt|iterations|seed|contacts|all] [--set KEY=VALUE]... [--repeat N]
 
 --set changes the base settings every variant starts from (the defaults otherwise).
 """
@@ -75,8 +75,9 @@ def main():
     ap.add_argument("--set", action="append", default=[], help="KEY=VALUE of the base settings")
     ap.add_argument("--repeat", type=int, default=1, help="runs per timing (the fastest counts)")
     ap.add_argument("--per-robot", action="store_true", help="also print every robot's distance")
+    ap.add_argument("--no-examples", action="store_true", help="only the robots of --robots")
     a = ap.parse_args()
-    robots = sorted(glob.glob(os.path.join(TOP, "examples", "*.adam")))
+    robots = [] if a.no_examples else sorted(glob.glob(os.path.join(TOP, "examples", "*.adam")))
     for folder in a.robots or [os.path.join(TOP, "tests", "bench", "robots")]:
         robots += sorted(glob.glob(os.path.join(folder, "*.adam")))
     base = list(a.set)
@@ -89,8 +90,8 @@ def main():
           "error = |d - d_ref| / max(d_ref, 0.05 m), d_ref at dt/4")
     ref = run(robots, base + [f"dt={dt / 4}"])
 
-    def variant(label, sets, extra=()):
-        summary(label, run(robots, base + sets, extra, a.repeat), ref, robots, a.per_robot)
+    def variant(label, sets, extra=(), against=None):
+        summary(label, run(robots, base + sets, extra, a.repeat), against or ref, robots, a.per_robot)
 
     if "dt" in tables:
         header("Step", "dt (s)")
@@ -109,12 +110,13 @@ def main():
         variant("friction x0.9", [], ["--friction-scale", "0.9"])
         variant("friction x1.1", [], ["--friction-scale", "1.1"])
     if "contacts" in tables:
+        nominal = run(robots, base)
+        print("\nerror here = |d - d_nominal| / max(d_nominal, 0.05 m): what the setting changes")
         header("Contacts and stops", "setting")
         for sets in (["contact_erp=0.1"], ["contact_erp=0.5"], ["contact_cfm=1e-7"], ["contact_cfm=1e-4"],
-                     ["contact_layer=0"], ["contact_layer=0.002"], ["max_correcting_velocity=0.1"],
-                     ["max_correcting_velocity=10"], ["stop_erp=0.5"], ["stop_cfm=1e-4"], ["joint_erp=0.5"],
-                     ["joint_cfm=1e-9"], ["self_friction=0.3"]):
-            variant(" ".join(sets), sets)
+                     ["contact_layer=0"], ["contact_layer=0.0005"], ["stop_erp=0.2"], ["stop_cfm=1e-6"],
+                     ["self_friction=0"], ["self_friction=1"]):
+            variant(" ".join(sets), sets, against=nominal)
     return 0
 
 

@@ -27,7 +27,7 @@ TEST(Settings, FieldTableCoversEverySetting) {
     set(s, f, f.max);
     EXPECT_EQ(get(s, f), f.max) << f.key;
   }
-  EXPECT_EQ(keys.size(), 23u);
+  EXPECT_EQ(keys.size(), 20u);
   EXPECT_EQ(s.seconds, 3600);
   EXPECT_EQ(s.solver_iterations, 1000);
 }

@@ -15,6 +15,11 @@ using core::Vec3;
 namespace {
 
 constexpr int kMaxContactsPerPair = 4;
+// the hinges' own error correction and softness, and the fastest a penetration is pushed
+// out: the convergence study (docs/physics.md) found no robust gait that depends on them
+constexpr double kJointErp = 0.2;
+constexpr double kJointCfm = 1e-6;
+constexpr double kMaxCorrectingVelocity = 1.0;  // m/s
 
 void to_ode(const Mat3& r, dMatrix3 out) {
   // dMatrix3 is 3x4, row-major
@@ -43,10 +48,10 @@ World::World(const robot::Robot& robot, const robot::Assembly& assembly, const S
   ensure_ode_initialized();
   m_world = dWorldCreate();
   dWorldSetGravity(m_world, 0, 0, -settings.gravity);
-  dWorldSetERP(m_world, settings.joint_erp);
-  dWorldSetCFM(m_world, settings.joint_cfm);
+  dWorldSetERP(m_world, kJointErp);
+  dWorldSetCFM(m_world, kJointCfm);
   dWorldSetContactSurfaceLayer(m_world, settings.contact_layer);
-  dWorldSetContactMaxCorrectingVel(m_world, settings.max_correcting_velocity);
+  dWorldSetContactMaxCorrectingVel(m_world, kMaxCorrectingVelocity);
   dWorldSetQuickStepNumIterations(m_world, settings.solver_iterations);
   dWorldSetAutoDisableFlag(m_world, 0);
   m_space = dHashSpaceCreate(nullptr);
@@ -113,6 +118,14 @@ World::World(const robot::Robot& robot, const robot::Assembly& assembly, const S
     Hinge hinge;
     hinge.module = h.module;
     hinge.joint = j;
+    hinge.stops = dJointCreateAMotor(m_world, nullptr);
+    dJointAttach(hinge.stops, body(h.body_b), body(h.body_a));
+    dJointSetAMotorMode(hinge.stops, dAMotorUser);
+    dJointSetAMotorNumAxes(hinge.stops, 2);
+    dJointSetAMotorParam(hinge.stops, dParamLoStop, -dInfinity);
+    dJointSetAMotorParam(hinge.stops, dParamHiStop2, dInfinity);
+    dJointSetAMotorParam(hinge.stops, dParamStopCFM, settings.stop_cfm);
+    dJointSetAMotorParam(hinge.stops, dParamStopCFM2, settings.stop_cfm);
     hinge.control = {m.kind, rest, core::deg_to_rad(m.amplitude), m.frequency,
                      core::deg_to_rad(m.phase)};
     m_hinges.push_back(hinge);
@@ -152,7 +165,7 @@ void World::step() {
   m_ground_depth = 0;
   dSpaceCollide(m_space, this, &World::near_callback);
   collide_ground();
-  collide_stops();
+  set_stops();
   if (m_solver == Solver::exact) dWorldStep(m_world, m_settings.dt);
   else dWorldQuickStep(m_world, m_settings.dt);
   dJointGroupEmpty(m_contact_group);
@@ -241,49 +254,34 @@ void World::collide_ground() {
   }
 }
 
-// The stops at +-90 degrees are contacts too: one frictionless row between the two sides
-// of a hinge, on a lever of 1 m, so that its "depth" is the angle past the stop in rad
-// and its force the stop's torque in N·m. Near a stop it is speculative like a ground
-// contact: the hinge may close the gap to the stop within the step and no more, so a
-// hinge turning at w passes its stop by ~0 instead of w dt. ODE's own stops act only once
-// a hinge is past them, and while one is active ODE replaces the motor by a fixed torque.
-void World::collide_stops() {
+// The stops at +-90 degrees are rows of an angular motor joint of ODE's (dAMotorUser, one
+// axis per stop, along the hinge) whose angle is fed each step, so that near a stop its
+// row is speculative like a ground contact: the hinge may close the gap to the stop
+// within the step and no more (a stop ERP of -1 turns the fed gap into the allowed
+// rate gap/dt), and a hinge turning at w passes its stop by ~0 instead of w dt. Past a
+// stop the row pushes back by stop_erp of the overshoot per step. ODE's own hinge stops
+// act only once a hinge is past them, and while one acts ODE replaces the motor by a
+// fixed torque.
+void World::set_stops() {
   const double dt = m_settings.dt;
   for (const Hinge& h : m_hinges) {
     const double angle = dJointGetHingeAngle(h.joint);
     const double rate = dJointGetHingeAngleRate(h.joint);
     const double reach = 2 * dt * (std::fabs(rate) + m_settings.speed_limit);
-    const double hi_gap = core::kPi / 2 - angle, lo_gap = angle + core::kPi / 2;
-    const bool hi = hi_gap < reach && rate >= -m_settings.speed_limit;
-    const bool lo = lo_gap < reach && rate <= m_settings.speed_limit;
-    if (!hi && !lo) continue;
-    dVector3 anchor, axis, radial, other;
-    dJointGetHingeAnchor(h.joint, anchor);
+    const double gaps[2] = {core::kPi / 2 - angle, angle + core::kPi / 2};  // to the high and the low stop
+    dVector3 axis;
     dJointGetHingeAxis(h.joint, axis);
-    dPlaneSpace(axis, radial, other);
-    dVector3 tangent;  // axis x radial: the way the lever's end moves as the angle grows
-    dCalcVectorCross3(tangent, axis, radial);
     for (int side = 0; side < 2; ++side) {
-      if ((side == 0 && !hi) || (side == 1 && !lo)) continue;
-      const double gap = side == 0 ? hi_gap : lo_gap;
-      const double sign = side == 0 ? -1.0 : 1.0;  // the normal opposes the motion into the stop
-      dContact c{};
-      for (int k = 0; k < 3; ++k) {
-        c.geom.pos[k] = anchor[k] + radial[k];
-        c.geom.normal[k] = sign * tangent[k];
-      }
-      c.surface.mode = dContactSoftERP | dContactSoftCFM;
-      c.surface.mu = 0;
-      c.surface.soft_erp = m_settings.stop_erp;
-      c.surface.soft_cfm = m_settings.stop_cfm;
-      if (gap > 0) {
-        c.surface.mode |= dContactMotionN;
-        c.surface.motionN = -gap / dt;
-      } else {
-        c.geom.depth = -gap;
-      }
-      dJointAttach(dJointCreateContact(m_world, m_contact_group, &c), dJointGetBody(h.joint, 0),
-                   dJointGetBody(h.joint, 1));
+      dJointSetAMotorAxis(h.stops, side, 0, axis[0], axis[1], axis[2]);
+      const double gap = gaps[side];
+      const bool near = gap < reach;
+      // fed angle and stop: the row is active iff near; its error is -gap past the stop
+      const double sign = side == 0 ? 1.0 : -1.0;
+      const int stop = side == 0 ? dParamHiStop : dParamLoStop2;
+      const int erp = side == 0 ? dParamStopERP : dParamStopERP2;
+      dJointSetAMotorParam(h.stops, stop, near ? 0.0 : sign * dInfinity);
+      dJointSetAMotorParam(h.stops, erp, gap > 0 ? -1.0 : m_settings.stop_erp);
+      dJointSetAMotorAngle(h.stops, side, near ? sign * std::fabs(gap) : 0.0);
     }
   }
 }

@@ -26,6 +26,7 @@ namespace adam::sim::detail {
 struct Hinge {
   int module = 0;
   dJointID joint = nullptr;
+  dJointID stops = nullptr;  ///< the angular motor joint whose two rows are the stops
   HingeControl control;
 };
 
@@ -69,7 +70,7 @@ class World {
   static void near_callback(void* data, dGeomID a, dGeomID b);
   void collide(dGeomID a, dGeomID b);
   void collide_ground();
-  void collide_stops();
+  void set_stops();
 
   Settings m_settings;
   Solver m_solver = Solver::quick;
