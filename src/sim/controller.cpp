@@ -9,7 +9,8 @@ namespace adam::sim {
 
 double target_angle(const HingeControl& c, double tau) {
   if (tau < 0) return c.rest;
-  return c.rest + c.amplitude * std::sin(2.0 * core::kPi * c.frequency * tau + c.phase);
+  const double target = c.rest + c.amplitude * std::sin(2.0 * core::kPi * c.frequency * tau + c.phase);
+  return std::clamp(target, -core::kPi / 2, core::kPi / 2);
 }
 
 TorqueRange servo_range(double rate, const Settings& s) {

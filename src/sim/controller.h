@@ -17,7 +17,8 @@ struct HingeControl {
 };
 
 /// theta_target = theta0 + A sin(2 pi f tau + phi), with tau the time since the end of
-/// settling; during settling (tau < 0) the target is theta0.
+/// settling, held within the hinge's range [-pi/2, pi/2]: a servo is never commanded past
+/// its own stops. During settling (tau < 0) the target is theta0.
 double target_angle(const HingeControl& c, double tau);
 
 /// The torque range of the servo turning at `rate`: a DC motor's torque-speed line, full

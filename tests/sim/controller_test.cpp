@@ -15,6 +15,11 @@ TEST(Controller, TargetHoldsDuringSettlingThenOscillates) {
   EXPECT_EQ(target_angle(c, -0.3), 0.1);
   EXPECT_NEAR(target_angle(c, 0.0), 0.6, 1e-15);
   EXPECT_NEAR(target_angle(c, 0.25), 0.1 - 0.5, 1e-12);
+  // never past the stops
+  const HingeControl far{robot::Kind::powered, 1.2, 1.0, 1.0, 0};
+  EXPECT_EQ(target_angle(far, 0.25), core::kPi / 2);
+  EXPECT_EQ(target_angle(far, 0.75), 1.2 - 1.0);
+  EXPECT_EQ(target_angle({robot::Kind::powered, -1.2, 1.0, 1.0, 0}, 0.75), -core::kPi / 2);
 }
 
 TEST(Controller, ServoRangeIsTheTorqueSpeedLine) {

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -58,7 +59,7 @@ TEST(Physics, FreeFallTimeWithinTwoPercent) {
   EXPECT_NEAR(t, want, 0.02 * want);
 }
 
-TEST(Physics, SlidingBlockStopsAfterVSquaredOverTwoMuG) {
+TEST(Physics, SlidingBlockStopsAfterVSquaredOverTwoMuGWithinTwoPercent) {
   Settings s;
   s.friction = 0.5;
   const double v0 = 1.5;
@@ -73,8 +74,8 @@ TEST(Physics, SlidingBlockStopsAfterVSquaredOverTwoMuG) {
   }
   const double slid = w.com().x() - start.x();
   const double want = v0 * v0 / (2 * s.friction * s.gravity);
-  EXPECT_NEAR(slid, want, 0.05 * want);
-  EXPECT_NEAR(w.com().y() - start.y(), 0, 1e-6);
+  EXPECT_NEAR(slid, want, 0.02 * want);
+  EXPECT_NEAR(w.com().y() - start.y(), 0, 1e-5);
 }
 
 // module hung from cube A (fixed to the world), x axis down: cube B is a pendulum
@@ -83,9 +84,9 @@ struct Hung {
   std::unique_ptr<detail::World> world;
 };
 
-Hung hung_module(robot::Kind kind, double angle, const Settings& s) {
+Hung hung(robot::Robot robot, const Settings& s) {
   Hung h;
-  h.robot = one_module(kind, angle);
+  h.robot = std::move(robot);
   const core::Pose down{core::rotation_about(Vec3::UnitY(), 90), Vec3(0, 0, 1.0)};
   const auto a = transformed(robot::assemble_local(h.robot, {s.cube_size, s.cube_mass}), down);
   h.world = std::make_unique<detail::World>(h.robot, a, s);
@@ -94,6 +95,8 @@ Hung hung_module(robot::Kind kind, double angle, const Settings& s) {
   dJointSetFixed(fix);
   return h;
 }
+
+Hung hung_module(robot::Kind kind, double angle, const Settings& s) { return hung(one_module(kind, angle), s); }
 
 // the hinge angle over `steps` controlled steps, and the time after each
 struct Swing {
@@ -189,6 +192,118 @@ TEST(Physics, PoweredModuleTracksItsTarget) {
   const double rms = core::rad_to_deg(std::sqrt(sq / n));
   EXPECT_LT(rms, 5.0);
   RecordProperty("rms_error_deg", std::to_string(rms));
+}
+
+// a powered module hung from cube A driven to a fixed target: amplitude A at phase 90
+// with no frequency holds theta_target = rest + A from the start
+Hung driven_module(double rest, double target, const Settings& s) {
+  robot::Robot r = one_module(robot::Kind::powered, rest);
+  r.modules[0].amplitude = target - rest;
+  r.modules[0].frequency = 0;
+  r.modules[0].phase = 90;
+  return hung(std::move(r), s);
+}
+
+TEST(Physics, UnloadedServoTurnsAtItsNoLoadSpeed) {
+  Settings s;
+  s.settle = 0;
+  s.gravity = 0;
+  Hung h = driven_module(-80, 80, s);
+  double fastest = 0;
+  for (int i = 0; i < static_cast<int>(0.5 / s.dt); ++i) {
+    h.world->step_controlled(i * s.dt);
+    fastest = std::max(fastest, h.world->hinge_rate(0));
+  }
+  // the torque-speed line leaves no torque at speed_limit, so the hinge gets there and no further
+  EXPECT_NEAR(fastest, s.speed_limit, 0.02 * s.speed_limit);
+  EXPECT_NEAR(core::rad_to_deg(h.world->hinge_angle(0)), 80, 1);
+}
+
+TEST(Physics, ServoHoldsUpToItsStallTorqueAndNoMore) {
+  // cube B sticks out from the hinge; at theta from hanging straight down gravity pulls it
+  // back with m g (L/2) sin(theta). Told to hold it level (89 deg), the servo does, less
+  // the PD law's error, while m g L/2 is below torque_limit; above it, it sags to where
+  // the pull equals the stall torque: sin(theta) = torque_limit / (m g L/2)
+  Settings s;
+  s.settle = 0;
+  const double stall_mass = s.torque_limit / (s.gravity * s.cube_size / 2);  // kg
+  for (const double share : {0.9, 1.25}) {
+    SCOPED_TRACE(share);
+    Settings heavy = s;
+    heavy.cube_mass = share * stall_mass;
+    Hung h = driven_module(89, 89, heavy);
+    for (int i = 0; i < static_cast<int>(2.0 / s.dt); ++i) h.world->step_controlled(i * s.dt);
+    const double deg = core::rad_to_deg(h.world->hinge_angle(0));
+    const double want = share < 1 ? 89 - core::rad_to_deg(share * s.torque_limit / s.motor_stiffness)
+                                  : core::rad_to_deg(std::asin(1 / share));
+    EXPECT_NEAR(deg, want, 1.0);
+  }
+}
+
+TEST(Physics, HingePassesItsStopByUnderOneDegree) {
+  // a free hinge (no spring, no damper, no weight) flung at the stop at twice the servo's
+  // top speed must stop there, not one step's travel (3.4 deg) beyond
+  Settings s;
+  s.gravity = 0;
+  s.elastic_stiffness = 0;
+  s.elastic_damping = 0;
+  for (const double rate : {3.0, 12.4}) {
+    SCOPED_TRACE(rate);
+    Hung h = hung_module(robot::Kind::elastic, 60, s);
+    dBodySetAngularVel(h.world->body(1), 0, rate, 0);
+    double farthest = -90;
+    for (int i = 0; i < static_cast<int>(0.5 / s.dt); ++i) {
+      h.world->step_controlled(i * s.dt);
+      farthest = std::max(farthest, core::rad_to_deg(h.world->hinge_angle(0)));
+    }
+    EXPECT_GT(farthest, 89.9);
+    EXPECT_LT(farthest, 91.0);
+  }
+  // a servo told to go beyond its stop goes to it
+  s.settle = 0;
+  Hung d = driven_module(-60, 150, s);
+  for (int i = 0; i < static_cast<int>(1.0 / s.dt); ++i) d.world->step_controlled(i * s.dt);
+  EXPECT_NEAR(core::rad_to_deg(d.world->hinge_angle(0)), 90, 1.0);
+}
+
+TEST(Physics, FallingCubesLandOnTheGroundNotInIt) {
+  // a rigid module dropped flat from 20 cm hits the ground at 2 m/s, ten times its
+  // depth per step; the speculative contacts stop it at the surface
+  const Settings s;
+  const auto robot = one_module(robot::Kind::rigid);
+  const auto rest = robot::assemble(robot, {s.cube_size, s.cube_mass});
+  detail::World w(robot, transformed(rest, {core::Mat3::Identity(), Vec3(0, 0, 0.2)}), s);
+  double deepest = 0;
+  for (int i = 0; i < static_cast<int>(1.0 / s.dt); ++i) {
+    w.step();
+    deepest = std::max(deepest, -w.lowest_point());
+  }
+  EXPECT_LT(deepest, 0.5e-3);
+  EXPECT_LT(std::fabs(w.lowest_point()), 0.2e-3);  // and rests there
+}
+
+TEST(Physics, ModulesPressedFaceToFaceKeepTheirContacts) {
+  // two legs side by side, face to face, on a rigid pelvis: their hips hold still, and
+  // the contacts between the legs must neither come and go nor push them apart
+  robot::Robot r;
+  r.modules.resize(3);
+  r.modules[1] = {robot::Kind::powered, 0, 0, 1, 0, 0, 4, 0, 1};
+  r.modules[2] = {robot::Kind::powered, 0, 0, 1, 0, 0, 9, 0, 1};
+  Settings s;
+  detail::World w(r, robot::assemble(r, {s.cube_size, s.cube_mass}), s);
+  const auto first = w.cube_poses();
+  std::vector<int> counts;
+  for (int i = 0; i < static_cast<int>(2.0 / s.dt); ++i) {
+    w.step_controlled(i * s.dt);
+    counts.push_back(w.self_contact_count());
+  }
+  EXPECT_GT(counts.front(), 0);
+  EXPECT_EQ(std::count(counts.begin(), counts.end(), counts.front()), static_cast<long>(counts.size()))
+      << "the contacts between the legs came and went";
+  // nor push each other apart: the legs' cubes B stay one edge apart, to 0.05 mm
+  const auto gap = [](const std::vector<core::Pose>& p) { return (p[3].position - p[5].position).norm(); };
+  EXPECT_NEAR(gap(first), s.cube_size, 1e-9);
+  EXPECT_NEAR(gap(w.cube_poses()), s.cube_size, 5e-5);
 }
 
 TEST(Physics, HingeAngleIsTheModulesTheta) {

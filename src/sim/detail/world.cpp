@@ -15,6 +15,10 @@ using core::Vec3;
 namespace {
 
 constexpr int kMaxContactsPerPair = 4;
+// m: the boxes that find contacts between two parts of the robot are this much larger on
+// every side than the cubes, so that faces that touch, or will within a step, already
+// have their contacts (see World::collide)
+constexpr double kSelfMargin = 0.002;
 // the hinges' own error correction and softness, and the fastest a penetration is pushed
 // out: the convergence study (docs/physics.md) found no robust gait that depends on them
 constexpr double kJointErp = 0.2;
@@ -92,7 +96,8 @@ World::World(const robot::Robot& robot, const robot::Assembly& assembly, const S
     m_total_mass += total.mass;
     for (int c : cubes) {
       const Pose& cube = assembly.cubes[static_cast<std::size_t>(c)];
-      dGeomID g = dCreateBox(m_space, edge, edge, edge);
+      const double box = edge + 2 * kSelfMargin;
+      dGeomID g = dCreateBox(m_space, box, box, box);
       dGeomSetBody(g, body);
       dGeomSetOffsetWorldPosition(g, cube.position.x(), cube.position.y(), cube.position.z());
       dMatrix3 r;
@@ -162,6 +167,7 @@ void World::step_controlled(double t) {
 
 void World::step() {
   m_contacts = 0;
+  m_self_contacts = 0;
   m_ground_depth = 0;
   dSpaceCollide(m_space, this, &World::near_callback);
   collide_ground();
@@ -173,6 +179,13 @@ void World::step() {
 
 void World::near_callback(void* data, dGeomID a, dGeomID b) { static_cast<World*>(data)->collide(a, b); }
 
+// Contacts between two parts of the robot, found between the enlarged boxes. Their
+// depth less the two margins is the cubes' own: where that is negative the faces are
+// still apart and the contact is speculative (it lets them close the gap within the step
+// and no more). So two modules pressed face to face, as the robot's description allows,
+// keep the same contacts from step to step, instead of making and breaking them as the
+// faces part and meet by a hair, which pushed them apart at random and let a gait live
+// on that jitter.
 void World::collide(dGeomID a, dGeomID b) {
   dBodyID ba = dGeomGetBody(a);
   dBodyID bb = dGeomGetBody(b);
@@ -181,14 +194,22 @@ void World::collide(dGeomID a, dGeomID b) {
   dContact contacts[kMaxContactsPerPair];
   const int n = dCollide(a, b, kMaxContactsPerPair, &contacts[0].geom, sizeof(dContact));
   for (int i = 0; i < n; ++i) {
-    dSurfaceParameters& s = contacts[i].surface;
+    dContact& c = contacts[i];
+    const double depth = c.geom.depth - 2 * kSelfMargin;
+    dSurfaceParameters& s = c.surface;
     s.mode = dContactApprox1 | dContactSoftERP | dContactSoftCFM;
     s.mu = m_settings.self_friction;
     s.soft_erp = m_settings.contact_erp;
     s.soft_cfm = m_settings.contact_cfm;
-    dJointID c = dJointCreateContact(m_world, m_contact_group, &contacts[i]);
-    dJointAttach(c, ba, bb);
+    if (depth < 0 && m_solver == Solver::exact) continue;  // as for the ground
+    if (depth < 0) {
+      s.mode |= dContactMotionN;
+      s.motionN = depth / m_settings.dt;
+    }
+    c.geom.depth = std::max(0.0, depth);
+    dJointAttach(dJointCreateContact(m_world, m_contact_group, &c), ba, bb);
     ++m_contacts;
+    ++m_self_contacts;
   }
 }
 

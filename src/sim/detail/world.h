@@ -62,7 +62,8 @@ class World {
   std::vector<core::Pose> cube_poses() const;
   /// Lowest z of any cube corner.
   double lowest_point() const;
-  int contact_count() const { return m_contacts; }
+  int contact_count() const { return m_contacts; }  ///< with the ground and between parts, last step
+  int self_contact_count() const { return m_self_contacts; }  ///< between two parts of the robot, last step
   /// m, deepest penetration of a cube into the ground at the start of the last step.
   double ground_depth() const { return m_ground_depth; }
 
@@ -85,6 +86,7 @@ class World {
   std::vector<Hinge> m_hinges;                 ///< (nhinge)
   double m_total_mass = 0.0;
   int m_contacts = 0;                          ///< contact joints made in the last step
+  int m_self_contacts = 0;                     ///< of them, between two parts of the robot
   double m_ground_depth = 0.0;                 ///< m, deepest ground contact of the last step
 };
 
