@@ -42,7 +42,7 @@ add_dependencies(app_tests adam)
 
 set(ADAM_TEST_LIBS adam_sim adam_script)
 adam_test(sim_tests sim/physics_test.cpp sim/episode_test.cpp sim/controller_test.cpp sim/settings_test.cpp
-  sim/ode_messages_test.cpp)
+  sim/ode_messages_test.cpp sim/condition_test.cpp sim/verify_test.cpp)
 target_link_libraries(sim_tests PRIVATE PkgConfig::ODE)
 
 # benchmarks: built with the tests, run by `make bench`, never by ctest; sanitizers

@@ -104,9 +104,12 @@ TEST(Episode, DistanceIsMeasuredFromTheEndOfSettling) {
   EXPECT_EQ(r.steps, std::lround((s.settle + s.seconds) / s.dt));
 }
 
-// every hand-made example locomotes: 0.2 m or more in 10 s, in a steady direction
+constexpr const char* kExamples[] = {"caterpillar", "quadruped", "snake", "star", "biped"};
+
+// every hand-made example locomotes: 0.2 m or more in 10 s, in a steady direction, with
+// its cubes no more than 2 mm into the ground and its hinges no more than 1 deg past a stop
 TEST(Episode, EveryExampleWalks) {
-  for (const char* name : {"caterpillar", "quadruped", "snake", "star", "biped"}) {
+  for (const char* name : kExamples) {
     SCOPED_TRACE(name);
     Trajectory t;
     const Recording rec{10};
@@ -121,8 +124,38 @@ TEST(Episode, EveryExampleWalks) {
     EXPECT_GE(a.norm(), 0.08);
     EXPECT_GE(b.norm(), 0.08);
     EXPECT_GT(a.normalized().dot(b.normalized()), std::cos(core::deg_to_rad(45)));
+    EXPECT_LE(r.max_sink, 0.002);
+    EXPECT_LE(r.max_stop_excess, 1.0);
     RecordProperty(name, std::to_string(r.distance));
   }
+}
+
+// the defaults are converged: half the step changes no example's distance by 10 %
+TEST(Episode, HalfTheStepChangesNoExampleByTenPercent) {
+  for (const char* name : kExamples) {
+    SCOPED_TRACE(name);
+    Settings half;
+    half.dt /= 2;
+    const double d = simulate(example(name), Settings{}).distance;
+    EXPECT_NEAR(simulate(example(name), half).distance, d, 0.1 * d);
+  }
+}
+
+// the quadruped's direction is its control's: with each knee lifting on the other half
+// of its hip's swing it walks as far the other way
+TEST(Episode, QuadrupedWalksWhereItsControlSends) {
+  const auto loaded = script::load(testing::read_file(testing::source_path("examples/quadruped.adam")), "q.adam");
+  ASSERT_TRUE(loaded.ok());
+  const robot::Robot& forward = loaded->robot;
+  robot::Robot backward = forward;
+  for (std::size_t i = 0; i < backward.modules.size(); ++i)
+    if (loaded->paths[i].ends_with(".knee")) backward.modules[i].phase = std::fmod(backward.modules[i].phase + 180, 360);
+  const auto f = simulate(forward, Settings{});
+  const auto b = simulate(backward, Settings{});
+  const core::Vec3 df = f.final_com - f.start_com, db = b.final_com - b.start_com;
+  EXPECT_GT(f.distance, 1.0);
+  EXPECT_NEAR(b.distance, f.distance, 0.1 * f.distance);
+  EXPECT_LT(df.normalized().dot(db.normalized()), std::cos(core::deg_to_rad(170)));
 }
 
 TEST(Episode, HugeGainsStopWithAReasonNotACrash) {
