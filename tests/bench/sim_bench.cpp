@@ -1,8 +1,10 @@
-// Simulation speed: Adam's whole episode (controllers, checks, COM bookkeeping) against
-// the same ODE bodies stepped by a bare loop (collide, QuickStep, clear contacts, motor
-// targets set inline), for the examples and a 20-module snake; and the bare loop with
-// dWorldStep instead of QuickStep. Counters: rtf = simulated seconds per wall second,
-// steps = physics steps per wall second.
+// Simulation speed: Adam's whole episode (controllers, checks, COM bookkeeping) under the
+// defaults and under the settings that were the defaults before the convergence study of
+// docs/physics.md (dt 0.01 and the servo, contacts and stops of then), side by side in one
+// run; and the same ODE bodies stepped by a bare loop (ODE's own plane and box contacts,
+// QuickStep, motor targets set inline), for the examples and a 20-module snake, with
+// dWorldStep instead of QuickStep too. Counters: rtf = simulated seconds per wall second,
+// steps = physics steps per wall second, evals = 11 s episodes per wall second.
 
 #include <benchmark/benchmark.h>
 
@@ -56,9 +58,23 @@ const char* name_for(int which) {
   return names[which];
 }
 
-void BM_AdamEpisode(benchmark::State& state) {
+// the [simulation] defaults before the convergence study
+sim::Settings earlier_defaults() {
+  sim::Settings s;
+  s.dt = 0.01;
+  s.self_friction = 1.0;
+  s.motor_stiffness = 5.0;
+  s.motor_damping = 0.05;
+  s.speed_limit = 20.0;
+  s.contact_erp = 0.2;
+  s.contact_layer = 0.0005;
+  s.stop_erp = 0.2;
+  s.stop_cfm = 1e-6;
+  return s;
+}
+
+void episodes(benchmark::State& state, const sim::Settings& settings) {
   const robot::Robot robot = robot_for(static_cast<int>(state.range(0)));
-  const sim::Settings settings;
   long steps = 0;
   for (auto _ : state) {
     const auto r = sim::simulate(robot, settings);
@@ -68,7 +84,11 @@ void BM_AdamEpisode(benchmark::State& state) {
   state.SetLabel(name_for(static_cast<int>(state.range(0))));
   state.counters["steps"] = benchmark::Counter(static_cast<double>(steps), benchmark::Counter::kIsRate);
   state.counters["rtf"] = benchmark::Counter(static_cast<double>(steps) * settings.dt, benchmark::Counter::kIsRate);
+  state.counters["evals"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
+
+void BM_AdamEpisode(benchmark::State& state) { episodes(state, sim::Settings{}); }
+void BM_AdamEpisodeEarlierDefaults(benchmark::State& state) { episodes(state, earlier_defaults()); }
 
 struct Bare {
   dWorldID world;
@@ -100,6 +120,7 @@ void bare_loop(benchmark::State& state, bool quick) {
   for (auto _ : state) {
     dRandSetSeed(0);
     sim::detail::World w(robot, robot::assemble(robot, {s.cube_size, s.cube_mass}), s);
+    dCreatePlane(w.space(), 0, 0, 1, 0);  // the space destroys it with the World
     Bare bare{w.world(), w.contact_group(), s.friction};
     const auto start = std::chrono::steady_clock::now();
     for (long k = 0; k < nsteps; ++k) {
@@ -114,9 +135,11 @@ void bare_loop(benchmark::State& state, bool quick) {
           const double v = s.motor_stiffness / s.motor_damping * (target - angle);
           dJointSetHingeParam(h.joint, dParamVel, std::clamp(v, -s.speed_limit, s.speed_limit));
           dJointSetHingeParam(h.joint, dParamFMax, s.torque_limit);
+          dJointSetHingeParam(h.joint, dParamCFM, 1.0 / s.motor_damping);
         } else {
           dJointSetHingeParam(h.joint, dParamVel, -s.elastic_stiffness / s.elastic_damping * (angle - c.rest));
           dJointSetHingeParam(h.joint, dParamFMax, 1e9);
+          dJointSetHingeParam(h.joint, dParamCFM, 1.0 / s.elastic_damping);
         }
       }
       dSpaceCollide(w.space(), &bare, &bare_callback);
@@ -137,6 +160,7 @@ void BM_BareWorldStep(benchmark::State& state) { bare_loop(state, false); }
 
 // the episode is timed whole (world built and all); the bare loop only while it steps
 BENCHMARK(BM_AdamEpisode)->DenseRange(0, 5)->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_AdamEpisodeEarlierDefaults)->DenseRange(0, 5)->UseRealTime()->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_BareQuickStep)->DenseRange(0, 5)->UseManualTime()->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_BareWorldStep)->Arg(1)->Arg(5)->UseManualTime()->Unit(benchmark::kMillisecond);
 
