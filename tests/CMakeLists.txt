@@ -10,7 +10,8 @@ function(adam_test name)
   target_compile_options(${name} PRIVATE -O1)
   target_compile_definitions(${name} PRIVATE
     ADAM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    ADAM_BINARY="$<TARGET_FILE:adam>")
+    ADAM_BINARY="$<TARGET_FILE:adam>"
+    ADAM_FAULTY_BINARY="$<TARGET_FILE:adam_with_faults>")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 ${ADAM_TEST_PROPERTIES})
 endfunction()
 
@@ -34,11 +35,21 @@ find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc videoio)
 set(ADAM_TEST_LIBS adam_video ${OpenCV_LIBS})
 adam_test(video_tests video/png_test.cpp video/video_writer_test.cpp video/caption_test.cpp)
 
+# `adam` whose evaluations fail on request, for the fault tests (app/adam_with_faults.cpp)
+add_executable(adam_with_faults app/adam_with_faults.cpp)
+target_link_libraries(adam_with_faults PRIVATE adam_app)
+
+set(ADAM_TEST_LIBS adam_media adam_script ${OpenCV_LIBS})
+adam_test(media_tests media/scene_test.cpp media/movie_test.cpp)
+
+set(ADAM_TEST_LIBS adam_runs)
+adam_test(runs_tests runs/config_test.cpp runs/saved_robots_test.cpp)
+
 set(ADAM_TEST_LIBS adam_app ${OpenCV_LIBS})
-adam_test(app_tests app/cli_test.cpp app/examples_test.cpp app/config_test.cpp app/simulate_test.cpp
-  app/fuzz_replay_test.cpp fuzz/checks.cpp layering_test.cpp app/scene_test.cpp app/movie_test.cpp
+adam_test(app_tests app/cli_test.cpp app/examples_test.cpp app/simulate_test.cpp
+  app/fuzz_replay_test.cpp fuzz/checks.cpp layering_test.cpp
   app/render_command_test.cpp app/evolve_test.cpp app/mpi_test.cpp app/faults_test.cpp)
-add_dependencies(app_tests adam)
+add_dependencies(app_tests adam adam_with_faults)
 
 set(ADAM_TEST_LIBS adam_sim adam_script)
 adam_test(sim_tests sim/physics_test.cpp sim/episode_test.cpp sim/controller_test.cpp sim/settings_test.cpp
@@ -60,12 +71,13 @@ if(NOT ADAM_SANITIZE AND NOT ADAM_FUZZ)
   target_link_libraries(bench_video_memory PRIVATE adam_flags adam_video)
 endif()
 
-# the script library only for the test that saved robots read back
-set(ADAM_TEST_LIBS adam_evo adam_script)
+set(ADAM_TEST_LIBS adam_evo)
 adam_test(evo_tests evo/config_test.cpp evo/random_robot_test.cpp evo/mutation_test.cpp
   evo/crossover_test.cpp evo/selection_test.cpp evo/offspring_test.cpp evo/evolution_test.cpp
-  evo/process_pool_test.cpp evo/checkpoint_test.cpp evo/script_roundtrip_test.cpp
-  evo/placement_test.cpp)
+  evo/checkpoint_test.cpp evo/placement_test.cpp)
+
+set(ADAM_TEST_LIBS adam_farm)
+adam_test(farm_tests farm/process_pool_test.cpp)
 
 # the report's pages and plots are read back with libxml2's XML parser
 find_package(LibXml2 REQUIRED)

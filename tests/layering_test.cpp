@@ -1,5 +1,7 @@
-// The subsystems of src/ depend on each other in one direction only (DESIGN.md):
-// an #include of "other/..." from src/<sub> must be an edge of this table.
+// The subsystems of src/ depend on each other in one direction only (docs/architecture.md):
+// an #include of "other/..." from src/<sub> must be an edge of this table, every edge of
+// the table is used, and each third-party library is included by the one subsystem that
+// owns it.
 
 #include <gtest/gtest.h>
 
@@ -12,23 +14,41 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// what each subsystem may include (the closure of DESIGN.md's arrows)
+// what each subsystem includes directly, and nothing more
 const std::map<std::string, std::set<std::string>> kAllowed = {
     {"core", {}},
     {"robot", {"core"}},
     {"script", {"robot", "core"}},
     {"sim", {"robot", "core"}},
-    {"evo", {"sim", "robot", "core"}},
+    {"evo", {"robot", "core"}},
+    {"farm", {"evo", "robot", "core"}},
     {"render", {"core"}},
     {"video", {"core"}},
-    {"report", {"evo", "sim", "robot", "core"}},
-    {"app", {"core", "robot", "script", "sim", "evo", "render", "video", "report"}},
+    {"media", {"render", "video", "sim", "robot", "core"}},
+    {"runs", {"script", "sim", "evo", "robot", "core"}},
+    {"report", {"runs", "media", "sim", "evo", "robot", "core"}},
+    {"app", {"report", "runs", "media", "farm", "render", "video", "script", "sim", "evo", "robot", "core"}},
 };
 
-// "sim" for a line `#include "sim/episode.h"`, else empty
-std::string included_subsystem(const std::string& line) {
+// the include prefix of each third-party library, and the one subsystem that may use it
+const std::map<std::string, std::string> kOwner = {
+    {"Eigen/", "core"},  {"ode/", "sim"},       {"mpi.h", "farm"},      {"GL/", "render"},
+    {"opencv2/", "video"}, {"png.h", "video"},  {"toml++/", "runs"},    {"nlohmann/", "runs"},
+    {"kainjow/", "report"}, {"CLI/", "app"},
+};
+
+struct Include {
+  std::string file;  // relative to src/
+  int line = 0;
+  std::string target;
+};
+
+// "sim" for a line `#include "sim/episode.h"`, "<ode/ode.h>" for a system include
+std::string included(const std::string& line) {
   const auto hash = line.find_first_not_of(" \t");
   if (hash == std::string::npos || line.compare(hash, 8, "#include") != 0) return {};
+  const auto angle = line.find('<', hash);
+  if (angle != std::string::npos) return line.substr(angle, line.find('>', angle) - angle + 1);
   const auto open = line.find('"', hash);
   if (open == std::string::npos) return {};
   const auto slash = line.find('/', open);
@@ -37,55 +57,74 @@ std::string included_subsystem(const std::string& line) {
   return line.substr(open + 1, slash - open - 1);
 }
 
-TEST(Layering, IncludesFollowTheDependencyDirection) {
+// every #include of src/, by subsystem
+std::map<std::string, std::vector<Include>> all_includes() {
   const fs::path src = fs::path(ADAM_SOURCE_DIR) / "src";
-  int checked = 0;
+  std::map<std::string, std::vector<Include>> out;
   for (const auto& e : fs::recursive_directory_iterator(src)) {
     if (!e.is_regular_file()) continue;
     const auto ext = e.path().extension();
     if (ext != ".h" && ext != ".cpp") continue;
+    const std::string rel = fs::relative(e.path(), src).string();
     const std::string sub = fs::relative(e.path(), src).begin()->string();
-    const auto allowed = kAllowed.find(sub);
-    ASSERT_NE(allowed, kAllowed.end()) << "src/" << sub << " is not a subsystem of DESIGN.md";
     std::ifstream in(e.path());
     std::string line;
     int lineno = 0;
+    auto& list = out[sub];
     while (std::getline(in, line)) {
       ++lineno;
-      const std::string target = included_subsystem(line);
-      if (target.empty()) continue;
-      ++checked;
-      if (target == sub) continue;
-      EXPECT_TRUE(allowed->second.count(target))
-          << fs::relative(e.path(), src).string() << ":" << lineno << " includes " << target << "/ but " << sub
-          << " may not depend on " << target;
+      const std::string target = included(line);
+      if (!target.empty()) list.push_back({rel, lineno, target});
     }
   }
-  EXPECT_GT(checked, 20);
+  return out;
+}
+
+TEST(Layering, IncludesFollowTheDependencyDirection) {
+  int checked = 0;
+  for (const auto& [sub, includes] : all_includes()) {
+    const auto allowed = kAllowed.find(sub);
+    ASSERT_NE(allowed, kAllowed.end()) << "src/" << sub << " is not a subsystem of the table";
+    std::set<std::string> used;
+    for (const auto& inc : includes) {
+      if (inc.target[0] == '<' || inc.target == sub) continue;
+      ++checked;
+      used.insert(inc.target);
+      EXPECT_TRUE(allowed->second.count(inc.target))
+          << inc.file << ":" << inc.line << " includes " << inc.target << "/ but " << sub << " may not depend on "
+          << inc.target;
+    }
+    for (const auto& dep : allowed->second)
+      EXPECT_TRUE(used.count(dep)) << "the table lets " << sub << " include " << dep << "/, which it never does";
+  }
+  EXPECT_GT(checked, 100);
 }
 
 TEST(Layering, TheTableHasNoCycles) {
-  for (const auto& [sub, deps] : kAllowed)
-    for (const auto& d : deps) EXPECT_FALSE(kAllowed.at(d).count(sub)) << sub << " <-> " << d;
+  // each subsystem may include only subsystems listed before it
+  std::vector<std::string> order = {"core", "robot", "script", "sim", "evo", "farm", "render",
+                                    "video", "media", "runs", "report", "app"};
+  ASSERT_EQ(order.size(), kAllowed.size());
+  for (std::size_t i = 0; i < order.size(); ++i)
+    for (const auto& dep : kAllowed.at(order[i])) {
+      const auto at = std::find(order.begin(), order.end(), dep);
+      EXPECT_LT(at - order.begin(), static_cast<long>(i)) << order[i] << " -> " << dep;
+    }
 }
 
-// third-party libraries stay in the one subsystem that owns them
-TEST(Layering, LibrariesStayInTheirSubsystem) {
-  const std::map<std::string, std::string> owner = {{"ode/", "sim"}, {"GL/", "render"}, {"opencv2/", "video"},
-                                                    {"png.h", "video"}};
-  const fs::path src = fs::path(ADAM_SOURCE_DIR) / "src";
-  for (const auto& e : fs::recursive_directory_iterator(src)) {
-    if (!e.is_regular_file()) continue;
-    const std::string sub = fs::relative(e.path(), src).begin()->string();
-    std::ifstream in(e.path());
-    std::string line;
-    while (std::getline(in, line)) {
-      if (line.find("#include <") == std::string::npos) continue;
-      for (const auto& [lib, who] : owner)
-        EXPECT_FALSE(line.find("<" + lib) != std::string::npos && sub != who)
-            << fs::relative(e.path(), src).string() << " includes " << lib << " which belongs to " << who;
+TEST(Layering, EachLibraryStaysInTheSubsystemThatOwnsIt) {
+  std::set<std::string> seen;
+  for (const auto& [sub, includes] : all_includes())
+    for (const auto& inc : includes) {
+      if (inc.target[0] != '<') continue;
+      for (const auto& [lib, owner] : kOwner) {
+        if (inc.target.compare(1, lib.size(), lib) != 0) continue;
+        seen.insert(lib);
+        EXPECT_EQ(sub, owner) << inc.file << ":" << inc.line << " includes " << inc.target << ", which belongs to "
+                              << owner;
+      }
     }
-  }
+  for (const auto& [lib, owner] : kOwner) EXPECT_TRUE(seen.count(lib)) << owner << " is said to own " << lib << ", unused";
 }
 
 }  // namespace

@@ -3,13 +3,14 @@
 
 #include "app/cli_options.h"
 #include "app/commands.h"
+#include "core/version.h"
 
 namespace adam::app {
 
-int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& err) {
+int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& err, EvaluatorFactory evaluator) {
   CLI::App app{"Adam: co-evolve the body and brain of modular hinge robots, simulate them, and show the results."};
   app.name("adam");
-  app.set_version_flag("--version", std::string("adam ") + ADAM_VERSION);
+  app.set_version_flag("--version", std::string("adam ") + core::version());
   app.require_subcommand(1);
   app.footer("Run 'adam COMMAND --help' for the options of one command.");
 
@@ -28,6 +29,7 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
   add_simulate_options(*sim_cmd, simulate);
 
   EvolveOptions evolve;
+  evolve.evaluator = std::move(evaluator);
   auto* evo_cmd = app.add_subcommand("evolve", "Co-evolve robots' bodies and controllers; write a run folder");
   evo_cmd->add_option("config", evolve.config, "Config file (TOML): seed, [evolution], [simulation]; defaults if none");
   evo_cmd->add_option("--out", evolve.out, "Run folder (default out/<config name>-<seed>); must be empty or new");

@@ -1,7 +1,7 @@
 #include <ostream>
 
 #include "app/commands.h"
-#include "app/files.h"
+#include "core/files.h"
 #include "core/numbers.h"
 #include "robot/stats.h"
 #include "script/script.h"
@@ -27,7 +27,7 @@ void print_summary(const std::string& file, const script::Loaded& loaded, std::o
 int run_check(const CheckOptions& options, std::ostream& out, std::ostream& err) {
   int code = kExitOk;
   for (const auto& file : options.files) {
-    const auto text = read_text_file(file);
+    const auto text = core::read_text_file(file);
     if (!text) {
       err << core::format_all(text.diagnostics());
       code = kExitInvalid;

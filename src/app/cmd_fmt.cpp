@@ -1,13 +1,14 @@
 #include <ostream>
 
 #include "app/commands.h"
-#include "app/files.h"
+#include "core/atomic_file.h"
+#include "core/files.h"
 #include "script/script.h"
 
 namespace adam::app {
 
 int run_fmt(const FmtOptions& options, std::ostream& out, std::ostream& err) {
-  const auto text = read_text_file(options.file);
+  const auto text = core::read_text_file(options.file);
   if (!text) {
     err << core::format_all(text.diagnostics());
     return kExitInvalid;
@@ -27,7 +28,7 @@ int run_fmt(const FmtOptions& options, std::ostream& out, std::ostream& err) {
     return kExitOk;
   }
   if (*canonical == *text) return kExitOk;
-  const auto written = write_text_file(options.file, *canonical);
+  const auto written = core::write_file_atomic(options.file, *canonical);
   if (!written) {
     err << core::format_all(written.diagnostics());
     return kExitInvalid;

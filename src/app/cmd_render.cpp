@@ -1,11 +1,11 @@
 #include <ostream>
 
 #include "app/commands.h"
-#include "app/files.h"
 #include "app/image_size.h"
-#include "app/shader_files.h"
-#include "app/still.h"
 #include "core/atomic_file.h"
+#include "core/files.h"
+#include "media/shader_files.h"
+#include "media/still.h"
 #include "script/script.h"
 #include "video/png.h"
 
@@ -18,7 +18,7 @@ int run_render(const RenderOptions& options, std::ostream& out, std::ostream& er
     err << "adam render: bad --size or --camera\n";
     return kExitUsage;
   }
-  const auto text = read_text_file(options.file);
+  const auto text = core::read_text_file(options.file);
   if (!text) {
     err << core::format_all(text.diagnostics());
     return kExitInvalid;
@@ -28,7 +28,7 @@ int run_render(const RenderOptions& options, std::ostream& out, std::ostream& er
     err << core::format_all(loaded.diagnostics());
     return kExitInvalid;
   }
-  const auto shaders = load_shaders(options.shaders);
+  const auto shaders = media::load_shaders(options.shaders);
   if (!shaders) {
     err << core::format_all(shaders.diagnostics());
     return kExitInvalid;
@@ -43,7 +43,7 @@ int run_render(const RenderOptions& options, std::ostream& out, std::ostream& er
   }
   render::CameraDef camera;
   camera.mode = *mode;
-  const auto image = render_still(renderer.value(), loaded->robot, camera);
+  const auto image = media::render_still(renderer.value(), loaded->robot, camera);
   if (!image) {
     err << core::format_all(image.diagnostics());
     return kExitInvalid;
@@ -53,8 +53,8 @@ int run_render(const RenderOptions& options, std::ostream& out, std::ostream& er
     err << core::format_all(png.diagnostics());
     return kExitInvalid;
   }
-  if (const std::string failure = core::write_file_atomic(options.png, *png); !failure.empty()) {
-    err << options.png << ": error: cannot write the picture (" << failure << ")\n";
+  if (auto written = core::write_file_atomic(options.png, *png); !written) {
+    err << options.png << ": error: cannot write the picture (" << written.diagnostics().front().message << ")\n";
     return kExitInvalid;
   }
   out << options.png << ": " << format_image_size(*size) << " picture of robot '" << loaded->robot.name << "' ("

@@ -1,39 +1,21 @@
-#include <nlohmann/json.hpp>
 #include <ostream>
 
 #include "app/commands.h"
-#include "app/config.h"
-#include "app/files.h"
 #include "app/image_size.h"
-#include "app/movie.h"
-#include "app/shader_files.h"
-#include "app/trajectory_csv.h"
+#include "core/atomic_file.h"
+#include "core/files.h"
 #include "core/numbers.h"
+#include "media/movie.h"
+#include "media/shader_files.h"
+#include "runs/config.h"
+#include "runs/episode_json.h"
+#include "runs/trajectory_csv.h"
 #include "script/script.h"
 #include "sim/episode.h"
 
 namespace adam::app {
 
 namespace {
-
-nlohmann::json vec(const core::Vec3& v) { return {v.x(), v.y(), v.z()}; }
-
-nlohmann::json to_json(const std::string& name, const sim::EpisodeResult& r, const sim::Settings& s) {
-  return {{"robot", name},
-          {"distance", r.distance},
-          {"fitness", r.fitness},
-          {"seconds", r.seconds},
-          {"settle", s.settle},
-          {"start_com", vec(r.start_com)},
-          {"final_com", vec(r.final_com)},
-          {"path_length", r.path_length},
-          {"mean_speed", r.mean_speed},
-          {"max_height", r.max_height},
-          {"steps", r.steps},
-          {"stop", sim::stop_name(r.stop)},
-          {"stopped_reason", r.stop == sim::Stop::completed ? "completed" : r.reason},
-          {"engine_messages", r.engine_messages}};
-}
 
 void print_summary(const std::string& name, const sim::EpisodeResult& r, std::ostream& out) {
   const auto f = [](double v, int d = 3) { return core::format_fixed(v, d); };
@@ -48,7 +30,7 @@ void print_summary(const std::string& name, const sim::EpisodeResult& r, std::os
 }  // namespace
 
 int run_simulate(const SimulateOptions& options, std::ostream& out, std::ostream& err) {
-  auto config = load_config(options.config);
+  auto config = runs::load_config(options.config);
   if (!config) {
     err << core::format_all(config.diagnostics());
     return kExitInvalid;
@@ -59,7 +41,7 @@ int run_simulate(const SimulateOptions& options, std::ostream& out, std::ostream
     err << core::format_all(problems);
     return kExitInvalid;
   }
-  const auto text = read_text_file(options.robot);
+  const auto text = core::read_text_file(options.robot);
   if (!text) {
     err << core::format_all(text.diagnostics());
     return kExitInvalid;
@@ -70,7 +52,7 @@ int run_simulate(const SimulateOptions& options, std::ostream& out, std::ostream
     return kExitInvalid;
   }
   // a movie's inputs are checked before the simulation runs
-  MovieOptions movie;
+  media::MovieOptions movie;
   render::ShaderSources shaders;
   if (!options.video.empty()) {
     const auto size = parse_image_size(options.size);
@@ -79,31 +61,35 @@ int run_simulate(const SimulateOptions& options, std::ostream& out, std::ostream
       err << "adam simulate: bad --size or --camera\n";
       return kExitUsage;
     }
-    auto loaded_shaders = load_shaders(options.shaders);
+    auto loaded_shaders = media::load_shaders(options.shaders);
     if (!loaded_shaders) {
       err << core::format_all(loaded_shaders.diagnostics());
       return kExitInvalid;
     }
     shaders = std::move(loaded_shaders).value();
-    movie = {size->width, size->height, options.fps, *camera, options.frames, options.frame_every, &shaders};
+    movie = {size->width, size->height, options.fps, *camera, options.frames, {}, &shaders};
   }
 
   const sim::Recording recording{options.fps};
   sim::Trajectory trajectory;
   const bool record = !options.trajectory.empty() || !options.video.empty();
   const auto result = sim::simulate(loaded->robot, settings, record ? &recording : nullptr, &trajectory);
-  if (options.json) out << to_json(loaded->robot.name, result, settings).dump(2) << "\n";
+  if (options.json) out << runs::episode_json(loaded->robot.name, result, settings) << "\n";
   else print_summary(loaded->robot.name, result, out);
 
   if (!options.trajectory.empty()) {
-    const auto written = write_text_file(options.trajectory, trajectory_csv(trajectory));
+    const auto written = core::write_file_atomic(options.trajectory, runs::trajectory_csv(trajectory));
     if (!written) {
       err << core::format_all(written.diagnostics());
       return kExitInvalid;
     }
   }
   if (!options.video.empty()) {
-    const auto made = write_movie(loaded->robot, trajectory, options.video, movie);
+    // the stills span the movie, which lasts as long as the recording
+    if (!options.frames.empty())
+      movie.still_times = media::stills_every(options.frame_every,
+                                              static_cast<double>(trajectory.frames.size()) / trajectory.fps);
+    const auto made = media::write_movie(loaded->robot, trajectory, options.video, movie);
     if (!made) {
       err << core::format_all(made.diagnostics());
       return kExitInvalid;

@@ -2,10 +2,14 @@
 // The `adam` subcommands. Each returns the process exit code: 0 ok, 1 invalid input
 // (bad file, bad robot, failed run), 2 bad usage (handled by the CLI layer).
 
+#include <functional>
 #include <iosfwd>
 #include <optional>
 #include <string>
 #include <vector>
+
+#include "evo/evaluator.h"
+#include "sim/settings.h"
 
 namespace adam::app {
 
@@ -39,6 +43,10 @@ struct SimulateOptions {
 };
 int run_simulate(const SimulateOptions& options, std::ostream& out, std::ostream& err);
 
+/// Makes the function that scores one robot under a run's settings; empty means
+/// runs::sim_evaluator (a caller may wrap it, e.g. to inject faults).
+using EvaluatorFactory = std::function<evo::EvaluateOne(const sim::Settings&)>;
+
 struct EvolveOptions {
   std::string config;           ///< TOML config; empty = defaults
   std::string out;              ///< run folder; empty = out/<config name>-<seed>
@@ -47,6 +55,7 @@ struct EvolveOptions {
   bool quiet = false;
   bool mpi = false;             ///< spread over MPI ranks even if no MPI launcher is seen
   bool no_report = false;       ///< skip the report at the end (adam report makes it later)
+  EvaluatorFactory evaluator;   ///< how robots are scored; empty: by simulation
 };
 int run_evolve(const EvolveOptions& options, std::ostream& out, std::ostream& err);
 
@@ -65,7 +74,8 @@ struct ReportOptions {
 /// Writes RUN_DIR/report/index.html and its files; `adam evolve` calls it when a run ends.
 int run_report(const ReportOptions& options, std::ostream& out, std::ostream& err);
 
-/// Parses argv and runs the chosen command.
-int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& err);
+/// Parses argv and runs the chosen command; `evaluator` is handed to `adam evolve`.
+int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& err,
+            EvaluatorFactory evaluator = {});
 
 }  // namespace adam::app

@@ -3,6 +3,11 @@ add_library(adam_core STATIC
   math.cpp
   numbers.cpp
   rng.cpp
-  atomic_file.cpp)
+  atomic_file.cpp
+  bytes.cpp
+  machine.cpp
+  files.cpp
+  version.cpp)
 target_include_directories(adam_core PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(adam_core PUBLIC adam_flags Eigen3::Eigen)
+set_source_files_properties(version.cpp PROPERTIES COMPILE_DEFINITIONS ADAM_VERSION="${PROJECT_VERSION}")

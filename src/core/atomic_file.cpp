@@ -11,8 +11,8 @@ namespace adam::core {
 namespace {
 constexpr std::string_view kTempMark = ".tmp.";
 
-std::string failure(const std::string& what, const std::string& path) {
-  return what + " '" + path + "': " + std::strerror(errno);
+Diagnostic failure(const std::string& what, const std::string& path) {
+  return error_at("", 0, 0, what + " '" + path + "': " + std::strerror(errno));
 }
 
 std::string parent_dir(const std::string& path) {
@@ -23,7 +23,7 @@ std::string parent_dir(const std::string& path) {
 }
 }  // namespace
 
-std::string write_file_atomic(const std::string& path, std::string_view data) {
+Result<bool> write_file_atomic(const std::string& path, std::string_view data) {
   const std::string tmp = path + std::string(kTempMark) + std::to_string(::getpid());
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (fd < 0) return failure("cannot write", path);
@@ -33,7 +33,7 @@ std::string write_file_atomic(const std::string& path, std::string_view data) {
     const ssize_t n = ::write(fd, p, left);
     if (n < 0) {
       if (errno == EINTR) continue;
-      std::string msg = failure("cannot write", path);
+      Diagnostic msg = failure("cannot write", path);
       ::close(fd);
       ::unlink(tmp.c_str());
       return msg;
@@ -44,12 +44,12 @@ std::string write_file_atomic(const std::string& path, std::string_view data) {
   const bool synced = ::fsync(fd) == 0;
   const bool closed = ::close(fd) == 0;
   if (!synced || !closed) {
-    std::string msg = failure("cannot write", path);
+    Diagnostic msg = failure("cannot write", path);
     ::unlink(tmp.c_str());
     return msg;
   }
   if (::rename(tmp.c_str(), path.c_str()) != 0) {
-    std::string msg = failure("cannot replace", path);
+    Diagnostic msg = failure("cannot replace", path);
     ::unlink(tmp.c_str());
     return msg;
   }
@@ -59,7 +59,7 @@ std::string write_file_atomic(const std::string& path, std::string_view data) {
     ::fsync(dir);
     ::close(dir);
   }
-  return {};
+  return true;
 }
 
 bool is_atomic_temp_name(std::string_view filename) {

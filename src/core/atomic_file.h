@@ -5,11 +5,13 @@
 #include <string>
 #include <string_view>
 
+#include "core/result.h"
+
 namespace adam::core {
 
-/// Writes `data` to `path` atomically. Returns an empty string on success, otherwise a
-/// message naming the path and the system error; the old file is then left untouched.
-std::string write_file_atomic(const std::string& path, std::string_view data);
+/// Writes `data` to `path` atomically; on failure a diagnostic naming the path and the
+/// system error, and the old file is left untouched.
+Result<bool> write_file_atomic(const std::string& path, std::string_view data);
 
 /// Whether `filename` (no folder) is a temp file write_file_atomic leaves behind when the
 /// process dies before the rename: "NAME.tmp.PID".

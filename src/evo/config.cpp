@@ -15,70 +15,115 @@ bool operator==(const Config& a, const Config& b) {
          a.geometry.cube_mass == b.geometry.cube_mass;
 }
 
+// the accessor pair of a real or a whole-number field
+#define ADAM_REAL(member) [](Config& c) { return &c.member; }, nullptr
+#define ADAM_WHOLE(member) nullptr, [](Config& c) { return &c.member; }
+
+const std::vector<ConfigField>& config_fields() {
+  // {key, unit, doc, min, max, integer, open_min, min_field, max_field, real, whole}
+  static const std::vector<ConfigField> kFields = {
+      {"population", "", "individuals in the population", 2, 10000, true, false, nullptr, nullptr,
+       ADAM_WHOLE(population)},
+      {"iterations", "", "iterations; each makes `population` children", 0, 1000000, true, false, nullptr, nullptr,
+       ADAM_WHOLE(iterations)},
+      {"crossover_rate", "", "probability that a child starts as a crossover of two parents", 0, 1, false, false,
+       nullptr, nullptr, ADAM_REAL(crossover_rate)},
+      {"mutation.number_rate", "", "per number: probability of Gaussian noise", 0, 1, false, false, nullptr, nullptr,
+       ADAM_REAL(mutation.number_rate)},
+      {"mutation.angle_sigma", "", "noise on initial angles, as a fraction of 180 deg", 0, 1, false, false, nullptr,
+       nullptr, ADAM_REAL(mutation.angle_sigma)},
+      {"mutation.amplitude_sigma", "", "noise on amplitudes, fraction of their range", 0, 1, false, false, nullptr,
+       nullptr, ADAM_REAL(mutation.amplitude_sigma)},
+      {"mutation.frequency_sigma", "", "noise on frequencies, fraction of their range", 0, 1, false, false, nullptr,
+       nullptr, ADAM_REAL(mutation.frequency_sigma)},
+      {"mutation.phase_sigma", "", "noise on phases, as a fraction of 360 deg", 0, 1, false, false, nullptr, nullptr,
+       ADAM_REAL(mutation.phase_sigma)},
+      {"mutation.parent_face_rate", "", "per module: moved to another face of its parent", 0, 1, false, false, nullptr,
+       nullptr, ADAM_REAL(mutation.parent_face_rate)},
+      {"mutation.child_face_rate", "", "per module: attached by another of its faces", 0, 1, false, false, nullptr,
+       nullptr, ADAM_REAL(mutation.child_face_rate)},
+      {"mutation.orient_rate", "", "per module: another orient", 0, 1, false, false, nullptr, nullptr,
+       ADAM_REAL(mutation.orient_rate)},
+      {"mutation.kind_rate", "", "per module: another joint kind", 0, 1, false, false, nullptr, nullptr,
+       ADAM_REAL(mutation.kind_rate)},
+      {"mutation.delete_rate", "", "per child: a limb is removed", 0, 1, false, false, nullptr, nullptr,
+       ADAM_REAL(mutation.delete_rate)},
+      {"mutation.grow_rate", "", "per child: a random module grows on a free face", 0, 1, false, false, nullptr,
+       nullptr, ADAM_REAL(mutation.grow_rate)},
+      {"genes.max_amplitude", "deg", "amplitudes stay in [0, max_amplitude]", 0, 180, false, false, nullptr, nullptr,
+       ADAM_REAL(genes.max_amplitude)},
+      {"genes.min_frequency", "Hz", "lowest oscillator frequency", 0, 10, false, false, nullptr, nullptr,
+       ADAM_REAL(genes.min_frequency)},
+      {"genes.max_frequency", "Hz", "highest oscillator frequency (equal to the lowest fixes it)", 0, 10, false, false,
+       "genes.min_frequency", nullptr, ADAM_REAL(genes.max_frequency)},
+      {"max_modules", "", "most modules of any robot; a child above it is replaced", 1, 200, true, false, nullptr,
+       nullptr, ADAM_WHOLE(max_modules)},
+      {"max_random_modules", "", "most modules of a random robot", 1, 200, true, false, nullptr, "max_modules",
+       ADAM_WHOLE(max_random_modules)},
+      {"min_random_modules", "", "fewest modules of a random robot", 1, 200, true, false, nullptr, "max_random_modules",
+       ADAM_WHOLE(min_random_modules)},
+      {"workers", "", "evaluation processes; 0 = one per core (results do not depend on it)", 0, 256, true, false,
+       nullptr, nullptr, ADAM_WHOLE(workers)},
+      {"worker_time_limit", "s", "an evaluation taking longer scores 0", 0, 86400, false, true, nullptr, nullptr,
+       ADAM_REAL(worker_time_limit)},
+  };
+  return kFields;
+}
+
+#undef ADAM_REAL
+#undef ADAM_WHOLE
+
+double get(const Config& c, const ConfigField& f) {
+  Config copy = c;  // the accessors hand out pointers into a config they may change
+  return f.whole ? static_cast<double>(*f.whole(copy)) : *f.real(copy);
+}
+
+void set(Config& c, const ConfigField& f, double value) {
+  if (f.whole)
+    *f.whole(c) = static_cast<int>(value);
+  else
+    *f.real(c) = value;
+}
+
 namespace {
 
-class Checker {
- public:
-  void integer(const char* field, int value, int lo, int hi) {
-    if (value >= lo && value <= hi) return;
-    fail(std::string(field) + " " + std::to_string(value) + " outside [" + std::to_string(lo) + ", " +
-         std::to_string(hi) + "]");
-  }
+const ConfigField* find_field(const char* key) {
+  for (const auto& f : config_fields())
+    if (std::string(f.key) == key) return &f;
+  return nullptr;
+}
 
-  // closed interval [lo, hi]; `open_lo` makes it (lo, hi]
-  void real(const char* field, double value, double lo, double hi, bool open_lo = false) {
-    const bool above = open_lo ? value > lo : value >= lo;
-    if (std::isfinite(value) && above && value <= hi) return;
-    fail(std::string(field) + " " + core::format_double(value) + " outside " + (open_lo ? "(" : "[") +
-         core::format_double(lo) + ", " + core::format_double(hi) + "]");
-  }
+bool in_range(double v, double lo, double hi, bool open_lo) {
+  return std::isfinite(v) && (open_lo ? v > lo : v >= lo) && v <= hi;
+}
 
-  void fail(std::string message) { m_out.push_back({core::Severity::error, "", 0, 0, std::move(message)}); }
-
-  core::Diagnostics take() { return std::move(m_out); }
-
- private:
-  core::Diagnostics m_out;
-};
+// the bound a field takes from another one: that field's value when it is in its own
+// range, else its own static bound
+double bound_from(const Config& c, const char* other, double fallback) {
+  const ConfigField* f = find_field(other);
+  const double v = get(c, *f);
+  return in_range(v, f->min, f->max, f->open_min) ? v : fallback;
+}
 
 }  // namespace
 
 core::Diagnostics validate(const Config& c) {
-  Checker check;
-  check.integer("population", c.population, 2, 10000);
-  check.integer("iterations", c.iterations, 0, 1000000);
-  check.real("crossover_rate", c.crossover_rate, 0, 1);
-
-  const MutationConfig& m = c.mutation;
-  check.real("mutation.number_rate", m.number_rate, 0, 1);
-  check.real("mutation.angle_sigma", m.angle_sigma, 0, 1);
-  check.real("mutation.amplitude_sigma", m.amplitude_sigma, 0, 1);
-  check.real("mutation.frequency_sigma", m.frequency_sigma, 0, 1);
-  check.real("mutation.phase_sigma", m.phase_sigma, 0, 1);
-  check.real("mutation.parent_face_rate", m.parent_face_rate, 0, 1);
-  check.real("mutation.child_face_rate", m.child_face_rate, 0, 1);
-  check.real("mutation.orient_rate", m.orient_rate, 0, 1);
-  check.real("mutation.kind_rate", m.kind_rate, 0, 1);
-  check.real("mutation.delete_rate", m.delete_rate, 0, 1);
-  check.real("mutation.grow_rate", m.grow_rate, 0, 1);
-
-  check.real("genes.max_amplitude", c.genes.max_amplitude, 0, 180);
-  check.real("genes.min_frequency", c.genes.min_frequency, 0, 10);
-  if (std::isfinite(c.genes.min_frequency) && c.genes.min_frequency >= 0 && c.genes.min_frequency <= 10)
-    check.real("genes.max_frequency", c.genes.max_frequency, c.genes.min_frequency, 10);
-
-  check.integer("max_modules", c.max_modules, 1, 200);
-  const int max_modules = c.max_modules >= 1 && c.max_modules <= 200 ? c.max_modules : 200;
-  check.integer("max_random_modules", c.max_random_modules, 1, max_modules);
-  const int max_random = c.max_random_modules >= 1 && c.max_random_modules <= max_modules ? c.max_random_modules
-                                                                                          : max_modules;
-  check.integer("min_random_modules", c.min_random_modules, 1, max_random);
-
-  check.integer("workers", c.workers, 0, 256);
-  check.real("worker_time_limit", c.worker_time_limit, 0, 86400, true);
-  check.real("geometry.edge", c.geometry.edge, 0, 1, true);
-  check.real("geometry.cube_mass", c.geometry.cube_mass, 0, 100, true);
-  return check.take();
+  core::Diagnostics out;
+  const auto fail = [&](std::string message) { out.push_back({core::Severity::error, "", 0, 0, std::move(message)}); };
+  for (const auto& f : config_fields()) {
+    const double lo = f.min_field ? bound_from(c, f.min_field, f.min) : f.min;
+    const double hi = f.max_field ? bound_from(c, f.max_field, f.max) : f.max;
+    const double v = get(c, f);
+    if (in_range(v, lo, hi, f.open_min)) continue;
+    fail(std::string(f.key) + " " + core::format_double(v) + " outside " + (f.open_min ? "(" : "[") +
+         core::format_double(lo) + ", " + core::format_double(hi) + "]");
+  }
+  // the module size comes from the simulation's settings, which check their own ranges
+  if (!in_range(c.geometry.edge, 0, 1, true))
+    fail("geometry.edge " + core::format_double(c.geometry.edge) + " outside (0, 1]");
+  if (!in_range(c.geometry.cube_mass, 0, 100, true))
+    fail("geometry.cube_mass " + core::format_double(c.geometry.cube_mass) + " outside (0, 100]");
+  return out;
 }
 
 }  // namespace adam::evo

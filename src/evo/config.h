@@ -2,6 +2,8 @@
 // Settings of an evolution run, with defaults and the allowed range of every field. The
 // caller reads them from a file and checks them with validate() before a run starts.
 
+#include <vector>
+
 #include "core/diagnostic.h"
 #include "robot/assemble.h"
 
@@ -21,30 +23,30 @@ struct GeneRanges {
 /// the value's range (angle 180 deg, amplitude max_amplitude, frequency max - min,
 /// phase 360 deg).
 struct MutationConfig {
-  double number_rate = 1.0;       ///< per number: Gaussian noise is added; in [0, 1]
-  double angle_sigma = 0.03;      ///< in [0, 1]; small: a bent hinge swings its whole limb
-  double amplitude_sigma = 0.05;  ///< in [0, 1]
-  double frequency_sigma = 0.05;  ///< in [0, 1]
-  double phase_sigma = 0.05;      ///< in [0, 1]
-  double parent_face_rate = 0.02; ///< per non-root module: moved to another free face of its parent; in [0, 1]
-  double child_face_rate = 0.02;  ///< per non-root module: attached by another of its free faces; in [0, 1]
-  double orient_rate = 0.02;      ///< per non-root module: another orient; in [0, 1]
-  double kind_rate = 0.05;        ///< per module: another joint kind; in [0, 1]
-  double delete_rate = 0.15;      ///< a limb (a non-root module and its subtree) is removed; in [0, 1]
-  double grow_rate = 0.15;        ///< a new random module is grown on a free face; in [0, 1]
+  double number_rate = 1.0;        ///< per number: Gaussian noise is added; in [0, 1]
+  double angle_sigma = 0.03;       ///< in [0, 1]; small: a bent hinge swings its whole limb
+  double amplitude_sigma = 0.05;   ///< in [0, 1]
+  double frequency_sigma = 0.05;   ///< in [0, 1]
+  double phase_sigma = 0.05;       ///< in [0, 1]
+  double parent_face_rate = 0.02;  ///< per non-root module: moved to another free face of its parent; in [0, 1]
+  double child_face_rate = 0.02;   ///< per non-root module: attached by another of its free faces; in [0, 1]
+  double orient_rate = 0.02;       ///< per non-root module: another orient; in [0, 1]
+  double kind_rate = 0.05;         ///< per module: another joint kind; in [0, 1]
+  double delete_rate = 0.15;       ///< a limb (a non-root module and its subtree) is removed; in [0, 1]
+  double grow_rate = 0.15;         ///< a new random module is grown on a free face; in [0, 1]
 
   bool operator==(const MutationConfig&) const = default;
 };
 
 struct Config {
-  int population = 50;              ///< individuals, in [2, 10000]
-  int iterations = 300;             ///< iterations of `population` children each, in [0, 1000000]
-  double crossover_rate = 0.5;      ///< probability that a child starts as a crossover, in [0, 1]
+  int population = 50;          ///< individuals, in [2, 10000]
+  int iterations = 300;         ///< iterations of `population` children each, in [0, 1000000]
+  double crossover_rate = 0.5;  ///< probability that a child starts as a crossover, in [0, 1]
   MutationConfig mutation;
   GeneRanges genes;
-  int min_random_modules = 2;       ///< modules of a random robot, in [1, max_random_modules]
-  int max_random_modules = 8;       ///< in [min_random_modules, max_modules]
-  int max_modules = 20;             ///< modules of any robot; a child above it is invalid; in [1, 200]
+  int min_random_modules = 2;  ///< modules of a random robot, in [1, max_random_modules]
+  int max_random_modules = 8;  ///< in [min_random_modules, max_modules]
+  int max_modules = 20;        ///< modules of any robot; a child above it is invalid; in [1, 200]
   // how evaluation is spread (process_pool.h); results do not depend on these, except
   // that an evaluation hitting the time limit scores 0
   int workers = 0;                  ///< evaluation processes, in [0, 256]; 0 = one per core
@@ -53,6 +55,28 @@ struct Config {
 };
 
 bool operator==(const Config& a, const Config& b);
+
+/// One field of the config as a file knows it: the single table that the config reader,
+/// the config writer, validate() and the README's key table all follow.
+struct ConfigField {
+  const char* key;   ///< path below [evolution]: "population", "mutation.number_rate"
+  const char* unit;  ///< "s", "deg", "Hz", or "" for counts, rates and fractions
+  const char* doc;
+  double min;
+  double max;
+  bool integer;
+  bool open_min = false;               ///< the range is (min, max]
+  const char* min_field = nullptr;     ///< the lower bound is this field's value, when that is valid
+  const char* max_field = nullptr;     ///< the upper bound is this field's value, when that is valid
+  double* (*real)(Config&) = nullptr;  ///< null for whole-number fields
+  int* (*whole)(Config&) = nullptr;    ///< null for real fields
+};
+
+/// In validation order: a field bounded by another comes after it.
+const std::vector<ConfigField>& config_fields();
+
+double get(const Config& c, const ConfigField& f);
+void set(Config& c, const ConfigField& f, double value);
 
 /// One error per field outside its range, naming the field, the value and the range.
 core::Diagnostics validate(const Config& config);

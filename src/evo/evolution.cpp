@@ -3,10 +3,10 @@
 #include <set>
 #include <stdexcept>
 
-#include "evo/checkpoint.h"
-#include "evo/offspring.h"
+#include "evo/detail/checkpoint.h"
+#include "evo/detail/offspring.h"
+#include "evo/detail/streams.h"
 #include "evo/random_robot.h"
-#include "evo/streams.h"
 
 namespace adam::evo {
 
@@ -162,6 +162,14 @@ Ranking Evolution::ranking() const { return rank_by_fitness(fitness_of(m_state.p
 const Individual& Evolution::best() const {
   if (m_state.population.empty()) throw std::logic_error("best() of an empty population");
   return m_state.population[static_cast<std::size_t>(ranking().order.front())];
+}
+
+std::vector<const Individual*> Evolution::top(int n) const {
+  const Ranking r = ranking();
+  std::vector<const Individual*> out;
+  for (std::size_t i = 0; i < r.order.size() && static_cast<int>(i) < n; ++i)
+    out.push_back(&m_state.population[static_cast<std::size_t>(r.order[i])]);
+  return out;
 }
 
 std::vector<Record> Evolution::ancestry(std::uint64_t id) const { return ancestors_of(m_state.archive, {id}); }

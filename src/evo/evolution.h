@@ -25,28 +25,10 @@
 #include "core/result.h"
 #include "evo/config.h"
 #include "evo/evaluator.h"
-#include "evo/individual.h"
-#include "evo/run_log.h"
+#include "evo/ga_state.h"
 #include "evo/selection.h"
 
 namespace adam::evo {
-
-/// Everything a run is; a checkpoint stores exactly this.
-struct GaState {
-  Config config;
-  std::uint64_t seed = 0;
-  bool initialized = false;              ///< the first population has been evaluated
-  int iteration = 0;                     ///< iterations done (0 after initialization)
-  std::uint64_t next_id = 0;             ///< id of the next individual born
-  std::int64_t evaluations = 0;          ///< robots evaluated so far
-  std::vector<Individual> population;    ///< (population) members, in slot order
-  std::vector<Record> archive;           ///< ascending id: the members and all their ancestors
-  std::vector<LogRow> log;               ///< one row per iteration, from 0
-  std::vector<NewBest> bests;            ///< every new best, in the order found
-  std::vector<Failure> failures;         ///< every failed evaluation, in the order made
-};
-
-bool operator==(const GaState& a, const GaState& b);
 
 class Evolution {
  public:
@@ -83,6 +65,8 @@ class Evolution {
   Ranking ranking() const;
   /// The best member; requires an initialized run.
   const Individual& best() const;
+  /// The `n` best members (fewer if the population is smaller), best first.
+  std::vector<const Individual*> top(int n) const;
 
   /// `id` and all its ancestors back to the first population, ascending id; empty when
   /// `id` is neither a member nor an ancestor of one.

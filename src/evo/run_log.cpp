@@ -41,4 +41,13 @@ LogRow summarize(const std::vector<Individual>& population) {
   return row;
 }
 
+LogTotals totals(const std::vector<LogRow>& log) {
+  LogTotals t;
+  for (const auto& row : log) {
+    t.invalid += row.invalid;
+    t.failed += row.failed;
+  }
+  return t;
+}
+
 }  // namespace adam::evo

@@ -48,6 +48,14 @@ struct Failure {
 /// once: angles and control values are ignored, so this counts body plans, not genomes.
 int distinct_bodies(const std::vector<Individual>& population);
 
+/// What a run's log adds up to.
+struct LogTotals {
+  int invalid = 0;  ///< children replaced by random robots
+  int failed = 0;   ///< evaluations that failed
+};
+
+LogTotals totals(const std::vector<LogRow>& log);
+
 /// The statistics columns of `population`; iteration, evaluations, invalid and failed
 /// are left for the caller.
 LogRow summarize(const std::vector<Individual>& population);

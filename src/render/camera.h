@@ -3,7 +3,6 @@
 // top cameras follow it with critically damped smoothing (no overshoot, no jitter from
 // limbs moving), the fixed camera never moves after its first frame.
 
-#include <Eigen/Dense>
 #include <optional>
 #include <string_view>
 #include <vector>

@@ -1,4 +1,5 @@
-# run data + templates -> the HTML report and its SVG plots; no file I/O
+# the report of a run: SVG plots, the page (Mustache templates compiled in), and the
+# builder that films the best robot and writes the report's folder
 add_library(adam_report STATIC
   svg.cpp
   ticks.cpp
@@ -7,5 +8,11 @@ add_library(adam_report STATIC
   run_plots.cpp
   lineage.cpp
   format.cpp
-  page.cpp)
-target_link_libraries(adam_report PUBLIC adam_evo adam_sim)
+  page.cpp
+  templates.cpp
+  stage.cpp
+  builder.cpp)
+target_link_libraries(adam_report PUBLIC adam_runs adam_media)
+adam_embed_text(adam_report ${CMAKE_CURRENT_BINARY_DIR}/templates_embedded.cpp report/templates.h
+  adam::report::embedded_templates
+  ${PROJECT_SOURCE_DIR}/templates/report.html ${PROJECT_SOURCE_DIR}/templates/style.css)

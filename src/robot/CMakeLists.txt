@@ -4,5 +4,6 @@ add_library(adam_robot STATIC
   assemble.cpp
   intersect.cpp
   validate.cpp
-  stats.cpp)
+  stats.cpp
+  codec.cpp)
 target_link_libraries(adam_robot PUBLIC adam_core)

@@ -55,17 +55,18 @@ int fourcc_of(const Codec& codec) {
 Codec h264() { return {"H.264", "avc1", ".mp4"}; }
 Codec vp9() { return {"VP9", "VP90", ".webm"}; }
 
-std::string check_video_def(const VideoDef& def) {
+core::Result<bool> check_video_def(const VideoDef& def, const std::string& path) {
+  const auto bad = [&](const std::string& why) { return core::error_at(path, 0, 0, why); };
   const std::string size = std::to_string(def.width) + "x" + std::to_string(def.height);
   if (def.width < 16 || def.height < 16 || def.width > 8192 || def.height > 8192)
-    return "video size " + size + " outside [16, 8192] per side";
+    return bad("video size " + size + " outside [16, 8192] per side");
   if (def.width % 2 != 0 || def.height % 2 != 0)
-    return "video size " + size + " has an odd side; width and height must be even (H.264 and VP9 need it)";
-  if (!(def.fps > 0.0 && def.fps <= 240.0)) return "frame rate " + std::to_string(def.fps) + " outside (0, 240]";
-  if (def.codecs.empty()) return "no codec to try";
+    return bad("video size " + size + " has an odd side; width and height must be even (H.264 and VP9 need it)");
+  if (!(def.fps > 0.0 && def.fps <= 240.0)) return bad("frame rate " + std::to_string(def.fps) + " outside (0, 240]");
+  if (def.codecs.empty()) return bad("no codec to try");
   for (const auto& c : def.codecs)
-    if (c.fourcc.size() != 4) return "codec " + c.name + " has fourcc '" + c.fourcc + "', not four characters";
-  return "";
+    if (c.fourcc.size() != 4) return bad("codec " + c.name + " has fourcc '" + c.fourcc + "', not four characters");
+  return true;
 }
 
 struct VideoWriter::Impl {
@@ -133,7 +134,7 @@ struct VideoWriter::Impl {
 };
 
 core::Result<VideoWriter> VideoWriter::open(const std::string& path, const VideoDef& def) {
-  if (const std::string bad = check_video_def(def); !bad.empty()) return error(path, bad);
+  if (auto checked = check_video_def(def, path); !checked) return checked.diagnostics();
 
   // the codec that matches the target's extension goes first
   std::vector<Codec> order;

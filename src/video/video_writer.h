@@ -33,8 +33,8 @@ struct VideoDef {
   std::vector<Codec> codecs = {h264(), vp9()};
 };
 
-/// An empty string if `def`'s size and rate are acceptable, else why not.
-std::string check_video_def(const VideoDef& def);
+/// Whether `def`'s size and rate are acceptable, else why not (at `path`).
+core::Result<bool> check_video_def(const VideoDef& def, const std::string& path = "");
 
 class VideoWriter {
  public:

@@ -188,7 +188,7 @@ TEST_F(Evolve, CrashingAndHangingWorkersAreScoredZeroAndTheRunGoesOn) {
     write_file(tmp / "fault.toml", cfg);
     const std::string dir = tmp / (std::string("fault_") + fault[0]);
     const int code = run_adam({"evolve", tmp / "fault.toml", "--out", dir, "--quiet", "--no-report"}, tmp / "fault.log",
-                              {std::string("ADAM_TEST_FAULT=") + fault});
+                              {std::string("ADAM_TEST_FAULT=") + fault}, ADAM_FAULTY_BINARY);
     ASSERT_EQ(code, 0) << read_file(tmp / "fault.log");
     const std::string failures = read_file(dir + "/failures.csv");
     const std::string want = fault[0] == 'c' ? "worker crashed (signal 11)" : "worker timed out after 3 s";

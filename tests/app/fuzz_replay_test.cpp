@@ -7,7 +7,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "evo/checkpoint.h"
+#include "evo/detail/checkpoint.h"
 #include "fuzz/checks.h"
 #include "support/files.h"
 

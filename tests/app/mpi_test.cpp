@@ -26,9 +26,10 @@ std::vector<std::string> mpi_env() {
 }
 const std::vector<std::string> kMpiEnv = mpi_env();
 
+// `binary` is adam, or the build of it whose evaluations fail on request
 int run_mpirun(int ranks, const std::vector<std::string>& args, const std::string& log,
-               std::vector<std::string> env = kMpiEnv) {
-  const std::string cmd = "mpirun --oversubscribe -np " + std::to_string(ranks) + " " + ADAM_BINARY;
+               std::vector<std::string> env = kMpiEnv, const std::string& binary = ADAM_BINARY) {
+  const std::string cmd = "mpirun --oversubscribe -np " + std::to_string(ranks) + " " + binary;
   std::string line;
   for (const auto& e : env) line += e + " ";
   line += cmd;
@@ -66,7 +67,7 @@ TEST_F(Mpi, ASingleRankKeepsTheWorkerProcessesAndTheirCrashGuard) {
   const std::string dir = tmp / "single";
   auto env = kMpiEnv;
   env.push_back("ADAM_TEST_FAULT=crash:3");
-  ASSERT_EQ(run_mpirun(1, {"evolve", tmp / "tiny.toml", "--out", dir, "--quiet", "--no-report"}, tmp / "single.log", env), 0)
+  ASSERT_EQ(run_mpirun(1, {"evolve", tmp / "tiny.toml", "--out", dir, "--quiet", "--no-report"}, tmp / "single.log", env, ADAM_FAULTY_BINARY), 0)
       << read_file(tmp / "single.log");
   EXPECT_NE(read_file(dir + "/failures.csv").find("worker crashed (signal 11)"), std::string::npos);
 }
@@ -77,7 +78,7 @@ TEST_F(Mpi, ADeadRankStopsTheRunWithItsCheckpointIntact) {
   const std::string dir = tmp / "dies";
   auto env = kMpiEnv;
   env.push_back("ADAM_TEST_FAULT=crash:9");
-  const int code = run_mpirun(3, {"evolve", tmp / "tiny.toml", "--out", dir, "--quiet", "--no-report"}, tmp / "dies.log", env);
+  const int code = run_mpirun(3, {"evolve", tmp / "tiny.toml", "--out", dir, "--quiet", "--no-report"}, tmp / "dies.log", env, ADAM_FAULTY_BINARY);
   EXPECT_NE(code, 0);
   const std::string log = read_file(tmp / "dies.log");
   EXPECT_NE(log.find("signal 11"), std::string::npos) << log;  // mpirun names the rank and the signal
@@ -98,7 +99,7 @@ TEST_F(Mpi, ARankThatHangsStopsTheRunInsteadOfWaitingForever) {
   const std::string dir = tmp / "hangs";
   auto env = kMpiEnv;
   env.push_back("ADAM_TEST_FAULT=hang:9");  // first met in iteration 5, as in the test above
-  const int code = run_mpirun(3, {"evolve", tmp / "limited.toml", "--out", dir, "--quiet", "--no-report"}, tmp / "hangs.log", env);
+  const int code = run_mpirun(3, {"evolve", tmp / "limited.toml", "--out", dir, "--quiet", "--no-report"}, tmp / "hangs.log", env, ADAM_FAULTY_BINARY);
   EXPECT_NE(code, 0);
   const std::string log = read_file(tmp / "hangs.log");
   EXPECT_NE(log.find("took longer than worker_time_limit"), std::string::npos) << log;

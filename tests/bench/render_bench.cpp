@@ -16,8 +16,8 @@
 #include <sys/resource.h>
 #include <unistd.h>
 
-#include "app/movie.h"
-#include "app/scene.h"
+#include "media/movie.h"
+#include "media/scene.h"
 #include "render/camera.h"
 #include "render/renderer.h"
 #include "script/script.h"
@@ -89,7 +89,7 @@ void run(benchmark::State& state, bool encode) {
     if (k % trajectory.frames.size() == 0) trail.clear();
     trail.push_back(frame.com);
     ++k;
-    render::Scene scene = app::make_scene(robot, frame.cubes, trajectory.edge, trail);
+    render::Scene scene = media::make_scene(robot, frame.cubes, trajectory.edge, trail);
     scene.camera = rig.update(render::bounding_sphere(scene.cubes), 1.0 / trajectory.fps);
     auto image = renderer->render(scene);
     if (!image) {
@@ -97,7 +97,7 @@ void run(benchmark::State& state, bool encode) {
       break;
     }
     if (writer) {
-      video::draw_caption(image.value(), app::movie_caption(frame.time, trajectory.settle, 0.0));
+      video::draw_caption(image.value(), media::movie_caption(frame.time, trajectory.settle, 0.0));
       if (!writer->write(*image)) {
         state.SkipWithError("encode failed");
         break;

@@ -20,9 +20,9 @@ class AtomicFile : public ::testing::Test {
 
 TEST_F(AtomicFile, WritesAndReplaces) {
   const std::string path = dir + "/a.txt";
-  EXPECT_EQ(write_file_atomic(path, "one"), "");
+  EXPECT_TRUE(write_file_atomic(path, "one").ok());
   EXPECT_EQ(read_file(path), "one");
-  EXPECT_EQ(write_file_atomic(path, "two"), "");
+  EXPECT_TRUE(write_file_atomic(path, "two").ok());
   EXPECT_EQ(read_file(path), "two");
   // no temp file left behind
   int files = 0;
@@ -44,7 +44,7 @@ TEST_F(AtomicFile, FailedRenameLeavesTargetAndNoTempFile) {
   const std::string path = dir + "/target";
   std::filesystem::create_directory(path);
   std::ofstream(path + "/keep") << "x";
-  const std::string err = write_file_atomic(path, "new");
+  const std::string err = format_all(write_file_atomic(path, "new").diagnostics());
   EXPECT_NE(err.find(path), std::string::npos) << err;
   EXPECT_TRUE(std::filesystem::is_directory(path));
   int entries = 0;
@@ -54,12 +54,12 @@ TEST_F(AtomicFile, FailedRenameLeavesTargetAndNoTempFile) {
 
 TEST_F(AtomicFile, ParentThatIsAFileIsAnError) {
   std::ofstream(dir + "/file") << "x";
-  const std::string err = write_file_atomic(dir + "/file/a.txt", "x");
+  const std::string err = format_all(write_file_atomic(dir + "/file/a.txt", "x").diagnostics());
   EXPECT_NE(err.find("cannot write '" + dir + "/file/a.txt'"), std::string::npos) << err;
 }
 
 TEST_F(AtomicFile, MissingDirectoryIsAnError) {
-  const std::string err = write_file_atomic(dir + "/no/such/a.txt", "x");
+  const std::string err = format_all(write_file_atomic(dir + "/no/such/a.txt", "x").diagnostics());
   EXPECT_NE(err.find("cannot write '" + dir + "/no/such/a.txt'"), std::string::npos) << err;
 }
 

@@ -1,11 +1,12 @@
-#include "evo/checkpoint.h"
+#include "evo/detail/checkpoint.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "evo/robot_codec.h"
+#include "evo/evolution.h"
 #include "evo_test_util.h"
+#include "robot/codec.h"
 
 namespace adam::evo {
 namespace {
@@ -150,19 +151,19 @@ TEST(RobotCodec, RoundTripIsBitExact) {
   r.modules[0].phase = 359.99999999999994;
   r.modules[1] = {robot::Kind::elastic, 1e-300, 0, 1, 0, 0, 9, 4, 3};
   r.modules[2] = {robot::Kind::rigid, 90, 0, 1, 0, 1, 5, 0, 1};
-  const auto back = decode_robot(encode_robot(r));
+  const auto back = robot::decode_robot(encode_robot(r));
   ASSERT_TRUE(back.has_value());
   EXPECT_TRUE(robot::identical(*back, r));
   EXPECT_TRUE(std::signbit(back->modules[0].angle));
   // malformed: cut short, or a module hung on a later one
-  const std::string bytes = encode_robot(r);
-  EXPECT_FALSE(decode_robot(std::string_view(bytes).substr(0, bytes.size() - 1)).has_value());
+  const std::string bytes = robot::encode_robot(r);
+  EXPECT_FALSE(robot::decode_robot(std::string_view(bytes).substr(0, bytes.size() - 1)).has_value());
   robot::Robot bad = r;
   bad.modules[1].parent = 2;
-  EXPECT_FALSE(decode_robot(encode_robot(bad)).has_value());
+  EXPECT_FALSE(robot::decode_robot(encode_robot(bad)).has_value());
   bad = r;
   bad.modules[2].orient = 4;
-  EXPECT_FALSE(decode_robot(encode_robot(bad)).has_value());
+  EXPECT_FALSE(robot::decode_robot(encode_robot(bad)).has_value());
 }
 
 }  // namespace

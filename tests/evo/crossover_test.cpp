@@ -1,4 +1,4 @@
-#include "evo/crossover.h"
+#include "evo/detail/crossover.h"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "evo/mutation.h"
+#include "evo/detail/mutation.h"
 
 #include <gtest/gtest.h>
 

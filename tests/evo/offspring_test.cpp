@@ -1,9 +1,9 @@
-#include "evo/offspring.h"
+#include "evo/detail/offspring.h"
 
 #include <gtest/gtest.h>
 
 #include "evo/random_robot.h"
-#include "evo/streams.h"
+#include "evo/detail/streams.h"
 #include "evo_test_util.h"
 
 namespace adam::evo {

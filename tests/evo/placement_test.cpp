@@ -1,9 +1,9 @@
-#include "evo/placement.h"
+#include "evo/detail/placement.h"
 
 #include <gtest/gtest.h>
 
-#include "evo/crossover.h"
-#include "evo/mutation.h"
+#include "evo/detail/crossover.h"
+#include "evo/detail/mutation.h"
 #include "evo/random_robot.h"
 #include "evo_test_util.h"
 

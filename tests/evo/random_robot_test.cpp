@@ -4,7 +4,7 @@
 
 #include <set>
 
-#include "evo/streams.h"
+#include "evo/detail/streams.h"
 #include "evo_test_util.h"
 
 namespace adam::evo {

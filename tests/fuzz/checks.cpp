@@ -2,9 +2,9 @@
 
 #include <string_view>
 
-#include "app/config.h"
-#include "evo/bytes.h"
-#include "evo/checkpoint.h"
+#include "runs/config.h"
+#include "core/bytes.h"
+#include "evo/detail/checkpoint.h"
 #include "script/script.h"
 
 namespace adam::fuzz {
@@ -30,15 +30,15 @@ std::string check_script(const std::uint8_t* data, std::size_t size) {
 
 std::string check_config(const std::uint8_t* data, std::size_t size) {
   const std::string_view text(reinterpret_cast<const char*>(data), size);
-  const auto config = app::parse_config(text, "fuzz.toml");
+  const auto config = runs::parse_config(text, "fuzz.toml");
   if (!config) {
     if (config.diagnostics().empty()) return "an error without a message";
     return {};
   }
-  const std::string written = app::write_config(*config);
-  const auto back = app::parse_config(written, "written.toml");
+  const std::string written = runs::write_config(*config);
+  const auto back = runs::parse_config(written, "written.toml");
   if (!back) return "the written config does not read:\n" + core::format_all(back.diagnostics()) + written;
-  if (app::write_config(*back) != written) return "the written config reads as another config:\n" + written;
+  if (runs::write_config(*back) != written) return "the written config reads as another config:\n" + written;
   return {};
 }
 
@@ -60,8 +60,8 @@ std::string check_checkpoint(const std::uint8_t* data, std::size_t size) {
   std::string bytes(reinterpret_cast<const char*>(data), size);
   if (std::string problem = check_checkpoint_bytes(bytes); !problem.empty()) return problem;
   if (bytes.size() < 8) return {};
-  evo::ByteWriter sum;
-  sum.u64(evo::fnv1a64(std::string_view(bytes).substr(0, bytes.size() - 8)));
+  core::ByteWriter sum;
+  sum.u64(core::fnv1a64(std::string_view(bytes).substr(0, bytes.size() - 8)));
   bytes.replace(bytes.size() - 8, 8, sum.bytes());
   return check_checkpoint_bytes(bytes);
 }

@@ -26,9 +26,10 @@ seconds = 1.5
 settle = 0.5
 )";
 
-/// Starts `adam ARGS...` with stdout and stderr into `log`; returns its pid.
+/// Starts `adam ARGS...` (or another build of it, `binary`) with stdout and stderr into
+/// `log`; returns its pid.
 inline pid_t start_adam(const std::vector<std::string>& args, const std::string& log,
-                        const std::vector<std::string>& env = {}) {
+                        const std::vector<std::string>& env = {}, const std::string& binary = ADAM_BINARY) {
   const pid_t pid = fork();
   if (pid == 0) {
     for (const auto& e : env) putenv(const_cast<char*>(e.c_str()));
@@ -36,7 +37,7 @@ inline pid_t start_adam(const std::vector<std::string>& args, const std::string&
     dup2(fd, 1);
     dup2(fd, 2);
     std::vector<char*> argv;
-    std::string bin = ADAM_BINARY;
+    std::string bin = binary;
     argv.push_back(bin.data());
     for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
     argv.push_back(nullptr);
@@ -54,8 +55,8 @@ inline int wait_adam(pid_t pid) {
 }
 
 inline int run_adam(const std::vector<std::string>& args, const std::string& log,
-                    const std::vector<std::string>& env = {}) {
-  return wait_adam(start_adam(args, log, env));
+                    const std::vector<std::string>& env = {}, const std::string& binary = ADAM_BINARY) {
+  return wait_adam(start_adam(args, log, env, binary));
 }
 
 /// log.csv without its last column (wall seconds, the one thing that depends on time).

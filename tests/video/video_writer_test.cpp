@@ -97,11 +97,11 @@ TEST_F(Video, OddSizesAreRefused) {
   EXPECT_NE(core::format_all(writer.diagnostics()).find("161x120 has an odd side"), std::string::npos)
       << core::format_all(writer.diagnostics());
   EXPECT_EQ(files(), 0);
-  EXPECT_NE(check_video_def(def), "");
+  EXPECT_FALSE(check_video_def(def).ok());
   def.width = 160;
-  EXPECT_EQ(check_video_def(def), "");
+  EXPECT_TRUE(check_video_def(def).ok());
   def.fps = 0;
-  EXPECT_NE(check_video_def(def), "");
+  EXPECT_FALSE(check_video_def(def).ok());
 }
 
 TEST_F(Video, AnUnwritablePlaceIsAClearError) {

@@ -3,10 +3,10 @@
 // the light's view for the shadow map and the patch of ground it covers, and the part
 // of the picture the robot covers.
 
-#include <Eigen/Dense>
 #include <array>
 #include <vector>
 
+#include "core/math.h"
 #include "render/scene.h"
 
 namespace adam::render::detail {

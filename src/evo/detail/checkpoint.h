@@ -1,0 +1,28 @@
+#pragma once
+// The whole state of a run as bytes, and back. Layout (little-endian):
+//   "ADAMEVO\n"   8 bytes, the magic
+//   version       u32, kCheckpointVersion
+//   size          u64, bytes of the payload
+//   payload       config, counters, population, archive, log, new bests, failures
+//   checksum      u64, FNV-1a of everything before it
+// Doubles are stored as bit patterns, so a restored run continues bit for bit. Anything
+// that does not check out (magic, version, size, checksum, then the contents) is refused
+// with a message; a damaged checkpoint is never used.
+
+#include <cstdint>
+#include <string>
+#include <string_view>
+
+#include "core/result.h"
+#include "evo/ga_state.h"
+
+namespace adam::evo {
+
+inline constexpr std::uint32_t kCheckpointVersion = 2;
+
+std::string encode_checkpoint(const GaState& state);
+
+/// The state, or one error saying what is wrong; `file` names the checkpoint in it.
+core::Result<GaState> decode_checkpoint(std::string_view bytes, const std::string& file = "");
+
+}  // namespace adam::evo

@@ -1,0 +1,42 @@
+#include "farm/job_codec.h"
+
+#include "core/bytes.h"
+#include "robot/codec.h"
+
+namespace adam::farm {
+
+std::string encode_job(std::uint32_t index, const robot::Robot& robot) {
+  core::ByteWriter out;
+  out.u32(index);
+  robot::write_robot(out, robot);
+  return out.bytes();
+}
+
+std::string encode_result(std::uint32_t index, const evo::Evaluation& evaluation) {
+  core::ByteWriter out;
+  out.u32(index);
+  out.f64(evaluation.fitness);
+  out.str(evaluation.failure);
+  return out.bytes();
+}
+
+std::optional<Job> decode_job(std::string_view bytes) {
+  core::ByteReader in(bytes);
+  Job job;
+  job.index = in.u32();
+  job.robot = robot::read_robot(in);
+  if (!in.ok() || !in.at_end()) return std::nullopt;
+  return job;
+}
+
+std::optional<JobResult> decode_result(std::string_view bytes) {
+  core::ByteReader in(bytes);
+  JobResult result;
+  result.index = in.u32();
+  result.evaluation.fitness = in.f64();
+  result.evaluation.failure = in.str();
+  if (!in.ok() || !in.at_end()) return std::nullopt;
+  return result;
+}
+
+}  // namespace adam::farm

@@ -1,0 +1,22 @@
+#pragma once
+// `adam report RUN_DIR`: the HTML report of a run, rebuilt from the run folder alone. It
+// simulates the best robot again for its movie, draws the stills, writes the plots, the
+// page and copies of the run's files into a staged folder, then puts it in place of
+// RUN/report.
+
+#include <string>
+
+#include "core/result.h"
+
+namespace adam::report {
+
+struct MadeReport {
+  std::string index;           ///< path of index.html
+  double movie_seconds = 0.0;  ///< s, length of the best robot's movie
+  core::Diagnostics notes;     ///< warnings, e.g. that the new simulation differs from the run's
+};
+
+/// Writes RUN_DIR/report/; on failure the previous report (or none) is left in place.
+core::Result<MadeReport> make_report(const std::string& run_dir);
+
+}  // namespace adam::report

@@ -1,0 +1,19 @@
+# runs on disk and the files Adam reads and writes: config files (TOML), run folders and
+# their records (JSON, CSV), saved robots, trajectories, and the baselines compiled in
+add_library(adam_runs STATIC
+  config.cpp
+  run_files.cpp
+  run_record.cpp
+  run_folder.cpp
+  saved_robots.cpp
+  baselines.cpp
+  sim_evaluator.cpp
+  trajectory_csv.cpp
+  episode_json.cpp)
+find_package(tomlplusplus REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+target_link_libraries(adam_runs PUBLIC adam_script adam_sim adam_evo
+  PRIVATE tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)
+adam_embed_text(adam_runs ${CMAKE_CURRENT_BINARY_DIR}/baselines_embedded.cpp runs/baselines.h
+  adam::runs::embedded_baselines
+  ${PROJECT_SOURCE_DIR}/examples/caterpillar.adam ${PROJECT_SOURCE_DIR}/examples/quadruped.adam)

@@ -1,0 +1,32 @@
+#pragma once
+// The run configuration file (TOML): `seed`, the [evolution] section (with its
+// [evolution.mutation] and [evolution.genes] tables) and the [simulation] section.
+// Unknown keys and values out of range are errors naming the key, the value and the
+// allowed range, at the file, line and column where they stand.
+
+#include <cstdint>
+#include <string>
+#include <string_view>
+
+#include "core/result.h"
+#include "evo/config.h"
+#include "sim/settings.h"
+
+namespace adam::runs {
+
+struct RunConfig {
+  std::uint64_t seed = 1;     ///< of every random draw in a run, in [0, 2^63)
+  evo::Config evolution;      ///< its geometry follows the simulation's cube size and mass
+  sim::Settings simulation;
+};
+
+/// Parses a config file's text; `file` is used in messages. Missing keys keep defaults.
+core::Result<RunConfig> parse_config(std::string_view text, const std::string& file);
+
+/// Reads and parses a config file; an empty path gives the defaults.
+core::Result<RunConfig> load_config(const std::string& path);
+
+/// The config as TOML with every key written out (defaults included).
+std::string write_config(const RunConfig& config);
+
+}  // namespace adam::runs

@@ -1,0 +1,70 @@
+#include "runs/run_record.h"
+
+#include <nlohmann/json.hpp>
+
+#include "core/version.h"
+#include "runs/run_files.h"
+
+namespace adam::runs {
+
+std::string run_json(const evo::Evolution& run, const RunRecord& record) {
+  const auto& state = run.state();
+  const RunClock& clock = record.clock;
+  const core::Machine machine = core::this_machine();
+  nlohmann::json j;
+  j["config"] = record.config_name;
+  j["seed"] = state.seed;
+  j["version"] = core::version();
+  j["machine"] = {{"hostname", machine.hostname}, {"cpus", machine.cpus}, {"system", machine.system}};
+  j["workers"] = clock.workers;
+  j["started"] = clock.started;
+  j["ended"] = clock.ended.empty() ? nlohmann::json(nullptr) : nlohmann::json(clock.ended);
+  j["sessions"] = clock.sessions;
+  j["wall_seconds"] = clock.wall_seconds;
+  j["iterations"] = state.iteration;
+  j["iterations_planned"] = state.config.iterations;
+  j["finished"] = run.finished();
+  j["evaluations"] = state.evaluations;
+  j["evaluations_per_second"] = clock.wall_seconds > 0 ? static_cast<double>(state.evaluations) / clock.wall_seconds : 0.0;
+  const evo::LogTotals totals = evo::totals(state.log);
+  j["invalid_children"] = totals.invalid;
+  j["failed_evaluations"] = totals.failed;
+  nlohmann::json b = nlohmann::json::object();
+  for (const auto& base : record.baselines) b[base.name] = {{"fitness", base.fitness}, {"failure", base.failure}};
+  j["baselines"] = b;
+  if (!state.bests.empty()) {
+    const auto& best = state.bests.back();
+    j["best"] = {{"id", best.id},
+                 {"fitness", best.fitness},
+                 {"iteration", best.iteration},
+                 {"file", best_file(best.iteration, best.id)}};
+  }
+  return j.dump(2) + "\n";
+}
+
+core::Result<RunRecord> parse_run_json(const std::string& text, const std::string& file) {
+  try {
+    const auto j = nlohmann::json::parse(text);
+    RunRecord r;
+    r.config_name = j.at("config").get<std::string>();
+    for (const auto& [name, b] : j.at("baselines").items())
+      r.baselines.push_back({name, b.at("fitness").get<double>(), b.at("failure").get<std::string>()});
+    r.clock.started = j.at("started").get<std::string>();
+    r.clock.sessions = j.at("sessions").get<int>();
+    r.clock.ended = j.at("ended").is_string() ? j["ended"].get<std::string>() : "";
+    r.clock.wall_seconds = j.at("wall_seconds").get<double>();
+    r.clock.workers = j.at("workers").get<int>();
+    r.version = j.value("version", std::string("unknown"));
+    if (j.contains("machine")) {
+      const auto& m = j["machine"];
+      r.machine.hostname = m.value("hostname", std::string("unknown host"));
+      r.machine.cpus = m.value("cpus", 0);
+      r.machine.system = m.value("system", std::string());
+    }
+    return r;
+  } catch (const std::exception& e) {
+    return core::error_at(file, 0, 0, std::string("cannot read the run's record: ") + e.what());
+  }
+}
+
+}  // namespace adam::runs

@@ -1,0 +1,53 @@
+// `adam` whose evaluations can be made to fail, for the tests that show a run surviving
+// its workers and ranks: ADAM_TEST_FAULT=crash:N makes every robot of exactly N modules
+// crash the process that evaluates it (SIGSEGV), hang:N makes it hang for ever. Without
+// the variable it is `adam`.
+
+#include <unistd.h>
+
+#include <csignal>
+#include <cstdlib>
+#include <iostream>
+#include <string>
+
+#include "app/commands.h"
+#include "runs/sim_evaluator.h"
+
+namespace {
+
+struct Fault {
+  enum Kind { none, crash, hang } kind = none;
+  std::size_t modules = 0;
+};
+
+Fault fault_from_environment() {
+  const char* env = std::getenv("ADAM_TEST_FAULT");
+  if (!env) return {};
+  const std::string spec = env;
+  const auto colon = spec.find(':');
+  if (colon == std::string::npos) return {};
+  const std::string what = spec.substr(0, colon);
+  const auto n = std::strtoul(spec.c_str() + colon + 1, nullptr, 10);
+  if (what == "crash") return {Fault::crash, n};
+  if (what == "hang") return {Fault::hang, n};
+  return {};
+}
+
+adam::evo::EvaluateOne faulty(const adam::sim::Settings& settings) {
+  const Fault fault = fault_from_environment();
+  const adam::evo::EvaluateOne real = adam::runs::sim_evaluator(settings);
+  return [fault, real](const adam::robot::Robot& robot) {
+    if (fault.kind != Fault::none && robot.modules.size() == fault.modules) {
+      if (fault.kind == Fault::crash) {
+        std::signal(SIGSEGV, SIG_DFL);  // a plain crash, even where a sanitizer handles SIGSEGV
+        std::raise(SIGSEGV);
+      }
+      while (true) ::pause();
+    }
+    return real(robot);
+  };
+}
+
+}  // namespace
+
+int main(int argc, char** argv) { return adam::app::run_cli(argc, argv, std::cout, std::cerr, &faulty); }
