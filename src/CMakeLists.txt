@@ -1,4 +1,4 @@
-# one library per subsystem, in the order of their dependencies (see DESIGN.md and
+# one library per subsystem, in the order of their dependencies (see docs/architecture.md and
 # tests/layering_test.cpp); text files the binary carries are embedded at build time
 include(${CMAKE_CURRENT_SOURCE_DIR}/embed.cmake)
 

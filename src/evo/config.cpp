@@ -107,6 +107,10 @@ double bound_from(const Config& c, const char* other, double fallback) {
 
 }  // namespace
 
+std::string format_value(const ConfigField& f, double v) {
+  return f.integer && std::isfinite(v) ? std::to_string(static_cast<long long>(v)) : core::format_double(v);
+}
+
 core::Diagnostics validate(const Config& c) {
   core::Diagnostics out;
   const auto fail = [&](std::string message) { out.push_back({core::Severity::error, "", 0, 0, std::move(message)}); };
@@ -115,8 +119,8 @@ core::Diagnostics validate(const Config& c) {
     const double hi = f.max_field ? bound_from(c, f.max_field, f.max) : f.max;
     const double v = get(c, f);
     if (in_range(v, lo, hi, f.open_min)) continue;
-    fail(std::string(f.key) + " " + core::format_double(v) + " outside " + (f.open_min ? "(" : "[") +
-         core::format_double(lo) + ", " + core::format_double(hi) + "]");
+    fail(std::string(f.key) + " " + format_value(f, v) + " outside " + (f.open_min ? "(" : "[") +
+         format_value(f, lo) + ", " + format_value(f, hi) + "]");
   }
   // the module size comes from the simulation's settings, which check their own ranges
   if (!in_range(c.geometry.edge, 0, 1, true))

@@ -2,6 +2,7 @@
 // Settings of an evolution run, with defaults and the allowed range of every field. The
 // caller reads them from a file and checks them with validate() before a run starts.
 
+#include <string>
 #include <vector>
 
 #include "core/diagnostic.h"
@@ -76,6 +77,8 @@ struct ConfigField {
 const std::vector<ConfigField>& config_fields();
 
 double get(const Config& c, const ConfigField& f);
+/// `v` as the field's messages and tables print it: whole numbers in full.
+std::string format_value(const ConfigField& f, double v);
 void set(Config& c, const ConfigField& f, double value);
 
 /// One error per field outside its range, naming the field, the value and the range.

@@ -1,4 +1,4 @@
-# the only OpenGL user: OSMesa (never libGL, see PLATFORM.md), shaders embedded at build time
+# the only OpenGL user: OSMesa (never libGL, see docs/platform.md), shaders embedded at build time
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET GLOBAL osmesa)
 

@@ -1,5 +1,5 @@
 #pragma once
-// The hinge module of adam-script.md: two cubes A and B of edge L along the module's
+// The hinge module of docs/script.md: two cubes A and B of edge L along the module's
 // local x axis (A centred at (-L/2,0,0), B at (+L/2,0,0)), hinged about the local y axis
 // through the origin. The hinge angle turns B about +y relative to A. The module frame is
 // cube A's frame. Ten free faces P0-P9 (P0-P4 on A, P5-P9 on B, in B's frame).

@@ -85,13 +85,6 @@ std::string default_name(int index) {
   return "m" + std::to_string(index);
 }
 
-std::vector<std::string> default_names(const Robot& robot) {
-  std::vector<std::string> names;
-  names.reserve(robot.modules.size());
-  for (std::size_t i = 0; i < robot.modules.size(); ++i) names.push_back(default_name(static_cast<int>(i)));
-  return names;
-}
-
 void clear_unused_control(Robot& robot) {
   for (auto& m : robot.modules) {
     if (m.kind == Kind::powered) continue;

@@ -10,7 +10,7 @@
 
 namespace adam::robot {
 
-/// Unset control fields, as adam-script.md defines them.
+/// Unset control fields, as docs/script.md defines them.
 inline constexpr double kDefaultAmplitude = 0.0;
 inline constexpr double kDefaultFrequency = 1.0;
 inline constexpr double kDefaultPhase = 0.0;
@@ -67,9 +67,6 @@ void replace_subtree(Robot& robot, int index, const Robot& piece);
 
 /// The default name of module `index`: "m0", "m1", ... (preorder).
 std::string default_name(int index);
-
-/// Default names of all modules, used for robots that carry no names.
-std::vector<std::string> default_names(const Robot& robot);
 
 /// Control fields of non-powered modules reset to their unset values, so that two
 /// robots that behave the same compare equal and print the same.

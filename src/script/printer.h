@@ -1,5 +1,5 @@
 #pragma once
-// The canonical form of adam-script.md: two-space indentation, one attachment per line,
+// The canonical form of docs/script.md: two-space indentation, one attachment per line,
 // modules in the order written, parts as declared, numbers in the shortest form that
 // reads back as the same double. Comments and single blank lines are kept where they were.
 

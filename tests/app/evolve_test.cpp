@@ -9,9 +9,9 @@
 #include <cstring>
 #include <thread>
 
-#include "support/run_folder.h"
 #include "core/numbers.h"
 #include "evo/evolution.h"
+#include "support/run_folder.h"
 
 namespace adam::app {
 namespace {

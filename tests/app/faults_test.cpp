@@ -9,8 +9,8 @@
 #include <random>
 #include <thread>
 
-#include "support/run_folder.h"
 #include "evo/evolution.h"
+#include "support/run_folder.h"
 
 namespace adam::app {
 namespace {

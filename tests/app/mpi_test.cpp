@@ -4,8 +4,8 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "support/run_folder.h"
 #include "evo/evolution.h"
+#include "support/run_folder.h"
 
 namespace adam::app {
 namespace {

@@ -8,9 +8,9 @@
 #include <sys/wait.h>
 
 #include "app/commands.h"
+#include "render/shaders.h"
 #include "support/cli_run.h"
 #include "support/files.h"
-#include "render/shaders.h"
 #include "video/png.h"
 
 namespace adam::app {

@@ -2,8 +2,8 @@
 
 #include <gtest/gtest.h>
 
-#include "evo/random_robot.h"
 #include "evo/detail/streams.h"
+#include "evo/random_robot.h"
 #include "evo_test_util.h"
 
 namespace adam::evo {

@@ -2,9 +2,9 @@
 
 #include <string_view>
 
-#include "runs/config.h"
 #include "core/bytes.h"
 #include "evo/detail/checkpoint.h"
+#include "runs/config.h"
 #include "script/script.h"
 
 namespace adam::fuzz {

@@ -17,7 +17,7 @@ void expect_near(const Vec3& a, const Vec3& b, double tol = 1e-12) {
 }
 
 TEST(Module, FaceTableMatchesTheSpec) {
-  // adam-script.md: P0-P4 on A, P5-P9 on B, normals and reference directions
+  // docs/script.md: P0-P4 on A, P5-P9 on B, normals and reference directions
   const Vec3 x = Vec3::UnitX(), y = Vec3::UnitY(), z = Vec3::UnitZ();
   const Vec3 n[10] = {-x, y, -y, z, -z, x, y, -y, z, -z};
   const Vec3 u[10] = {z, z, z, x, x, z, z, z, x, x};

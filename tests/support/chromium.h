@@ -1,5 +1,5 @@
 #pragma once
-// Headless Chromium for tests, with the flags of PLATFORM.md: no sandbox (tests may run
+// Headless Chromium for tests, with the flags of docs/platform.md: no sandbox (tests may run
 // as root), no GPU, nothing from the network, a fresh profile per call.
 
 #include <unistd.h>

@@ -2,7 +2,7 @@
 // Which cubes move together. Cubes joined rigidly (the two cubes of a rigid module, and
 // any two cubes attached face to face) form one rigid body with several box geoms; only
 // powered and elastic hinges become ODE joints. Merging is exact and faster than fixed
-// joints (PLATFORM.md measures 1.1-2.7x).
+// joints (docs/platform.md: 1.1-2.7x).
 
 #include <vector>
 
