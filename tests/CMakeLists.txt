@@ -28,7 +28,7 @@ adam_test(script_tests script/parse_test.cpp script/print_test.cpp script/malfor
 
 set(ADAM_TEST_LIBS adam_render)
 adam_test(render_tests render/render_test.cpp render/errors_test.cpp render/camera_test.cpp render/meshes_test.cpp
-  render/frame_test.cpp)
+  render/frame_test.cpp render/composite_test.cpp)
 
 # the video tests read movies back with OpenCV and ffprobe
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc videoio)

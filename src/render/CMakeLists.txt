@@ -12,6 +12,7 @@ add_library(adam_render STATIC
   camera.cpp
   renderer.cpp
   shaders.cpp
+  detail/composite.cpp
   detail/context.cpp
   detail/frame.cpp
   detail/meshes.cpp

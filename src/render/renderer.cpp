@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "render/camera.h"
+#include "render/detail/composite.h"
 #include "render/detail/context.h"
 #include "render/detail/frame.h"
 #include "render/detail/gl.h"
@@ -163,6 +164,17 @@ GLenum make_target(Target& t, int width, int height, int samples, GLenum depth_f
   return glCheckFramebufferStatus(GL_FRAMEBUFFER);
 }
 
+// what the steps of one frame share, worked out from the scene before anything is drawn
+struct Frame {
+  const Camera& camera;
+  double aspect;                    ///< width / height of the picture
+  Eigen::Matrix4d view_projection;  ///< world to the camera's clip space
+  detail::LightView light;
+  float fog_distance;            ///< m
+  bool multisample;              ///< whether the robot is drawn on a multisampled layer of its own
+  detail::PixelRect robot_rect;  ///< where that layer is drawn; empty without multisampling
+};
+
 }  // namespace
 
 struct Renderer::Impl {
@@ -191,6 +203,19 @@ struct Renderer::Impl {
 
   core::Result<bool> build(const ShaderSources& shaders);
   core::Result<bool> make_framebuffers();
+
+  // the steps of Renderer::render, in order; the background is ground, trail and sky
+  Frame set_up(const Scene& drawn);
+  void draw_shadow_map(const Frame& frame);
+  void draw_background(const Frame& frame);
+  void draw_ground(const Frame& frame);
+  void draw_trail(const Frame& frame);
+  void draw_sky(const Frame& frame);
+  void draw_robot_layer(const Frame& frame);
+  core::Result<core::Image> read_back(const Frame& frame);
+  // a program made current with the frame's uniforms, and the robot drawn with it
+  void use(const Program& p, const Frame& frame);
+  void draw_robot(const Frame& frame);
 };
 
 core::Result<bool> Renderer::Impl::build(const ShaderSources& shaders) {
@@ -305,38 +330,58 @@ std::string Renderer::description() const {
 core::Result<core::Image> Renderer::render(const Scene& scene) {
   Impl& r = *m_impl;
   if (!r.context.make_current()) return gl_error("cannot make the OSMesa context current");
-  const int w = r.def.width;
-  const int h = r.def.height;
-  const bool multisample = r.def.samples > 1;
-  const Camera& camera = scene.camera;
+  const Frame frame = r.set_up(scene);
+  r.draw_shadow_map(frame);
+  r.draw_background(frame);
+  r.draw_robot_layer(frame);
+  return r.read_back(frame);
+}
+
+// matrices, the light's view, the instances and the ground's corners
+Frame Renderer::Impl::set_up(const Scene& drawn) {
+  const int w = def.width;
+  const int h = def.height;
+  const Camera& camera = drawn.camera;
   const double aspect = static_cast<double>(w) / static_cast<double>(h);
   const Eigen::Matrix4d view_projection = projection_matrix(camera, aspect) * view_matrix(camera);
-  const detail::LightView light = detail::light_view(scene, r.def.shadow_map_size);
+  const bool multisample = def.samples > 1;
+  const double camera_distance = (camera.target - camera.eye).norm();
+  Frame frame{.camera = camera,
+              .aspect = aspect,
+              .view_projection = view_projection,
+              .light = detail::light_view(drawn, def.shadow_map_size),
+              .fog_distance = static_cast<float>(std::max(4.0, 12.0 * camera_distance)),
+              .multisample = multisample,
+              .robot_rect = multisample ? detail::robot_pixels(drawn, view_projection, w, h) : detail::PixelRect{}};
+
   // about two pixels at least, whatever the distance
   const double pixel_per_metre = 2.0 * std::tan(core::deg_to_rad(camera.fov_y) / 2.0) / h;
-  const detail::Instances instances = detail::make_instances(scene, 2.0 * pixel_per_metre);
-  fill(r.cubes, instances.cubes);
-  fill(r.trail, instances.trail);
-  fill(r.rods, instances.rods);
+  const detail::Instances instances = detail::make_instances(drawn, 2.0 * pixel_per_metre);
+  fill(cubes, instances.cubes);
+  fill(trail, instances.trail);
+  fill(rods, instances.rods);
 
   // the shadow patch, then a square of ground around the point looked at that reaches
   // far into the horizon fog
-  float ground[16];
+  float corners[16];
   for (std::size_t i = 0; i < 4; ++i) {
-    ground[2 * i] = static_cast<float>(light.patch[i].x());
-    ground[2 * i + 1] = static_cast<float>(light.patch[i].y());
+    corners[2 * i] = static_cast<float>(frame.light.patch[i].x());
+    corners[2 * i + 1] = static_cast<float>(frame.light.patch[i].y());
   }
   const double half = camera.far * 0.7;
   for (std::size_t i = 0; i < 4; ++i) {
-    ground[8 + 2 * i] = static_cast<float>(camera.target.x() + (i % 2 ? half : -half));
-    ground[8 + 2 * i + 1] = static_cast<float>(camera.target.y() + (i / 2 ? half : -half));
+    corners[8 + 2 * i] = static_cast<float>(camera.target.x() + (i % 2 ? half : -half));
+    corners[8 + 2 * i + 1] = static_cast<float>(camera.target.y() + (i / 2 ? half : -half));
   }
-  glBindBuffer(GL_ARRAY_BUFFER, r.ground_corners);
-  glBufferData(GL_ARRAY_BUFFER, sizeof ground, ground, GL_STREAM_DRAW);
+  glBindBuffer(GL_ARRAY_BUFFER, ground_corners);
+  glBufferData(GL_ARRAY_BUFFER, sizeof corners, corners, GL_STREAM_DRAW);
+  return frame;
+}
 
-  // 1. the shadow map
-  glBindFramebuffer(GL_FRAMEBUFFER, r.shadow_fbo);
-  glViewport(0, 0, r.def.shadow_map_size, r.def.shadow_map_size);
+// 1. the shadow map, which the steps after it read from texture unit 0
+void Renderer::Impl::draw_shadow_map(const Frame& frame) {
+  glBindFramebuffer(GL_FRAMEBUFFER, shadow_fbo);
+  glViewport(0, 0, def.shadow_map_size, def.shadow_map_size);
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
   glDepthMask(GL_TRUE);
@@ -344,133 +389,130 @@ core::Result<core::Image> Renderer::render(const Scene& scene) {
   glClear(GL_DEPTH_BUFFER_BIT);
   glEnable(GL_POLYGON_OFFSET_FILL);
   glPolygonOffset(2.0f, 4.0f);
-  glUseProgram(r.shadow.id);
-  set_matrix(r.shadow.light_view_projection, light.view_projection);
-  draw(r.cubes);
-  draw(r.rods);
+  glUseProgram(shadow.id);
+  set_matrix(shadow.light_view_projection, frame.light.view_projection);
+  draw(cubes);
+  draw(rods);
   glDisable(GL_POLYGON_OFFSET_FILL);
 
-  const double camera_distance = (camera.target - camera.eye).norm();
-  const float fog_distance = static_cast<float>(std::max(4.0, 12.0 * camera_distance));
   glActiveTexture(GL_TEXTURE0);
-  glBindTexture(GL_TEXTURE_2D, r.shadow_map);
-  const auto use = [&](const Program& p) {
-    glUseProgram(p.id);
-    set_matrix(p.view_projection, view_projection);
-    set_matrix(p.light_view_projection, light.view_projection);
-    set_vec3(p.to_sun, light.to_sun);
-    set_vec3(p.eye, camera.eye);
-    glUniform1i(p.shadow_map, 0);
-    glUniform1f(p.shadow_texel, static_cast<float>(light.texel));
-    glUniform1f(p.fog_distance, fog_distance);
-  };
-  const auto draw_robot = [&] {
-    glEnable(GL_CULL_FACE);
-    glCullFace(GL_BACK);
-    use(r.scene);
-    draw(r.cubes);
-    draw(r.rods);
-    glDisable(GL_CULL_FACE);
-  };
+  glBindTexture(GL_TEXTURE_2D, shadow_map);
+}
 
-  // 2. the background; without multisampling the robot goes straight in, first, so
-  // that the ground behind it is not shaded
-  glBindFramebuffer(GL_FRAMEBUFFER, r.background.fbo);
-  glViewport(0, 0, w, h);
+void Renderer::Impl::use(const Program& p, const Frame& frame) {
+  glUseProgram(p.id);
+  set_matrix(p.view_projection, frame.view_projection);
+  set_matrix(p.light_view_projection, frame.light.view_projection);
+  set_vec3(p.to_sun, frame.light.to_sun);
+  set_vec3(p.eye, frame.camera.eye);
+  glUniform1i(p.shadow_map, 0);
+  glUniform1f(p.shadow_texel, static_cast<float>(frame.light.texel));
+  glUniform1f(p.fog_distance, frame.fog_distance);
+}
+
+void Renderer::Impl::draw_robot(const Frame& frame) {
+  glEnable(GL_CULL_FACE);
+  glCullFace(GL_BACK);
+  use(scene, frame);
+  draw(cubes);
+  draw(rods);
+  glDisable(GL_CULL_FACE);
+}
+
+// 2. the background; without multisampling the robot goes straight in, first, so
+// that the ground behind it is not shaded
+void Renderer::Impl::draw_background(const Frame& frame) {
+  glBindFramebuffer(GL_FRAMEBUFFER, background.fbo);
+  glViewport(0, 0, def.width, def.height);
   glClearStencil(0);
   glClear(GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);  // no colour clear: the sky covers what nothing else does
-  if (!multisample) draw_robot();
-  // the shadow patch marks its pixels in the stencil, so that the plain ground drawn
-  // next leaves them alone and nothing is shaded twice
+  if (!frame.multisample) draw_robot(frame);
+  draw_ground(frame);
+  draw_trail(frame);
+  draw_sky(frame);
+}
+
+// the shadow patch marks its pixels in the stencil, so that the plain ground drawn
+// next leaves them alone and nothing is shaded twice
+void Renderer::Impl::draw_ground(const Frame& frame) {
   glEnable(GL_STENCIL_TEST);
-  glBindVertexArray(r.ground_vao);
-  if (light.casts) {
-    use(r.shadowed_ground);
+  glBindVertexArray(ground_vao);
+  if (frame.light.casts) {
+    use(shadowed_ground, frame);
     glStencilFunc(GL_ALWAYS, 1, 0xff);
     glStencilOp(GL_KEEP, GL_KEEP, GL_REPLACE);
     glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
   }
-  use(r.ground);
+  use(ground, frame);
   glStencilFunc(GL_NOTEQUAL, 1, 0xff);
   glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
-  glBindVertexArray(r.ground_vao);
   glDrawArrays(GL_TRIANGLE_STRIP, 4, 4);
   glDisable(GL_STENCIL_TEST);
-  // the trail over the ground, its soft sides blended
-  use(r.scene);
+}
+
+// the trail over the ground, its soft sides blended
+void Renderer::Impl::draw_trail(const Frame& frame) {
+  use(scene, frame);
   glEnable(GL_BLEND);
   glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
   glDepthMask(GL_FALSE);
-  draw(r.trail);
+  draw(trail);
   glDepthMask(GL_TRUE);
   glDisable(GL_BLEND);
-  use(r.sky);
-  const Eigen::Matrix3f camera_to_world = view_matrix(camera).block<3, 3>(0, 0).transpose().cast<float>();
-  glUniformMatrix3fv(r.sky.camera_to_world, 1, GL_FALSE, camera_to_world.data());
-  const double tan_half = std::tan(core::deg_to_rad(camera.fov_y) / 2.0);
-  glUniform2f(r.sky.tan_half_fov, static_cast<float>(tan_half * aspect), static_cast<float>(tan_half));
+}
+
+// the sky, one triangle over the whole picture, behind everything drawn so far
+void Renderer::Impl::draw_sky(const Frame& frame) {
+  use(sky, frame);
+  const Eigen::Matrix3f camera_to_world = view_matrix(frame.camera).block<3, 3>(0, 0).transpose().cast<float>();
+  glUniformMatrix3fv(sky.camera_to_world, 1, GL_FALSE, camera_to_world.data());
+  const double tan_half = std::tan(core::deg_to_rad(frame.camera.fov_y) / 2.0);
+  glUniform2f(sky.tan_half_fov, static_cast<float>(tan_half * frame.aspect), static_cast<float>(tan_half));
   glDepthFunc(GL_LEQUAL);
   glDepthMask(GL_FALSE);
-  glBindVertexArray(r.empty_vao);
+  glBindVertexArray(empty_vao);
   glDrawArrays(GL_TRIANGLES, 0, 3);
   glDepthMask(GL_TRUE);
   glDepthFunc(GL_LESS);
+}
 
-  // 3. the robot, multisampled, on a transparent layer within the rectangle it covers
-  const detail::PixelRect rect =
-      multisample ? detail::robot_pixels(scene, view_projection, w, h) : detail::PixelRect{};
-  if (!rect.empty()) {
-    glBindFramebuffer(GL_FRAMEBUFFER, r.robot.fbo);
-    glEnable(GL_SCISSOR_TEST);
-    glScissor(rect.x0, rect.y0, rect.width(), rect.height());
-    glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    draw_robot();
-    glDisable(GL_SCISSOR_TEST);
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, r.robot.fbo);
-    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, r.layer.fbo);
-    glBlitFramebuffer(rect.x0, rect.y0, rect.x1, rect.y1, rect.x0, rect.y0, rect.x1, rect.y1, GL_COLOR_BUFFER_BIT,
-                      GL_NEAREST);
-  }
+// 3. the robot, multisampled, on a transparent layer within the rectangle it covers
+void Renderer::Impl::draw_robot_layer(const Frame& frame) {
+  const detail::PixelRect& rect = frame.robot_rect;
+  if (rect.empty()) return;
+  glBindFramebuffer(GL_FRAMEBUFFER, robot.fbo);
+  glEnable(GL_SCISSOR_TEST);
+  glScissor(rect.x0, rect.y0, rect.width(), rect.height());
+  glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  draw_robot(frame);
+  glDisable(GL_SCISSOR_TEST);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, robot.fbo);
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, layer.fbo);
+  glBlitFramebuffer(rect.x0, rect.y0, rect.x1, rect.y1, rect.x0, rect.y0, rect.x1, rect.y1, GL_COLOR_BUFFER_BIT,
+                    GL_NEAREST);
+}
 
-  // 4. read back (GL's rows start at the bottom) and lay the robot over the background
+// 4. read back (GL's rows start at the bottom) and lay the robot over the background
+core::Result<core::Image> Renderer::Impl::read_back(const Frame& frame) {
+  const int w = def.width;
+  const int h = def.height;
+  const detail::PixelRect& rect = frame.robot_rect;
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, r.background.fbo);
-  r.background_rgba.resize(static_cast<std::size_t>(w) * static_cast<std::size_t>(h) * 4);
-  glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, r.background_rgba.data());
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, background.fbo);
+  background_rgba.resize(static_cast<std::size_t>(w) * static_cast<std::size_t>(h) * 4);
+  glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, background_rgba.data());
   if (!rect.empty()) {
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, r.layer.fbo);
-    r.layer_rgba.resize(static_cast<std::size_t>(rect.width()) * static_cast<std::size_t>(rect.height()) * 4);
-    glReadPixels(rect.x0, rect.y0, rect.width(), rect.height(), GL_RGBA, GL_UNSIGNED_BYTE, r.layer_rgba.data());
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, layer.fbo);
+    layer_rgba.resize(static_cast<std::size_t>(rect.width()) * static_cast<std::size_t>(rect.height()) * 4);
+    glReadPixels(rect.x0, rect.y0, rect.width(), rect.height(), GL_RGBA, GL_UNSIGNED_BYTE, layer_rgba.data());
   }
   glBindVertexArray(0);
   const GLenum error = glGetError();
   if (error != GL_NO_ERROR) return gl_error("OpenGL error " + hex(error) + " while rendering");
 
-  const auto row_stride = static_cast<std::size_t>(w) * 4;
-  for (int y = rect.y0; y < rect.y1; ++y) {
-    std::uint8_t* dst = r.background_rgba.data() + static_cast<std::size_t>(y) * row_stride +
-                        static_cast<std::size_t>(rect.x0) * 4;
-    const std::uint8_t* src =
-        r.layer_rgba.data() + static_cast<std::size_t>(y - rect.y0) * static_cast<std::size_t>(rect.width()) * 4;
-    for (int x = rect.x0; x < rect.x1; ++x, dst += 4, src += 4) {
-      const unsigned keep = 255u - src[3];
-      if (keep == 255u) continue;
-      for (int c = 0; c < 3; ++c)
-        dst[c] = static_cast<std::uint8_t>(std::min(255u, src[c] + (dst[c] * keep + 127u) / 255u));
-    }
-  }
-  core::Image image(w, h);
-  for (int y = 0; y < h; ++y) {
-    const std::uint8_t* src = r.background_rgba.data() + static_cast<std::size_t>(h - 1 - y) * row_stride;
-    std::uint8_t* dst = image.pixel(0, y);
-    for (int x = 0; x < w; ++x, src += 4, dst += 3) {
-      dst[0] = src[0];
-      dst[1] = src[1];
-      dst[2] = src[2];
-    }
-  }
-  return image;
+  detail::lay_over(background_rgba, w, rect, layer_rgba);
+  return detail::top_down_rgb(background_rgba, w, h);
 }
 
 }  // namespace adam::render
