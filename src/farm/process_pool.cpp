@@ -190,98 +190,108 @@ void ProcessPool::abandon_jobs() {
 }
 
 std::vector<evo::Evaluation> ProcessPool::evaluate(const std::vector<robot::Robot>& robots) {
-  const std::size_t n = robots.size();
-  std::vector<evo::Evaluation> results(n);
-  std::size_t next = 0;
-  std::size_t finished = 0;
-  // the worker's robot scores 0; `reason` empty means: say how the process ended
-  const auto lose = [&](Worker& w, bool kill, std::string reason) {
-    const auto job = static_cast<std::size_t>(w.job);
-    std::string ended = stop(w, kill);
-    results[job] = {0.0, reason.empty() ? std::move(ended) : std::move(reason)};
-    ++finished;
-    ++m_lost;
-  };
-  const auto limit = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(m_options.time_limit));
+  Batch batch{robots, std::vector<evo::Evaluation>(robots.size())};
   try {
-    while (finished < n) {
-      // 1. one robot to each idle worker
-      for (auto& w : m_workers) {
-        if (next >= n) break;
-        if (w.job >= 0) continue;
-        const std::string job = encode_job(static_cast<std::uint32_t>(next), robots[next]);
-        const auto send = [&] {
-          if (w.pid < 0) start(w);
-          w.job = static_cast<long>(next);
-          w.deadline = Clock::now() + limit;
-          return send_frame(w.fd, job);
-        };
-        // a worker that is gone before it got the robot (killed while idle) is not the
-        // robot's fault: the robot gets one more try with a fresh worker
-        if (!send()) {
-          stop(w, false);
-          ++m_lost;
-          if (!send()) lose(w, false, "");
-        }
-        ++next;
-      }
-
-      // 2. wait for a reply, an end or the first deadline
-      std::vector<pollfd> fds;
-      std::vector<Worker*> busy;
-      Clock::time_point first_deadline = Clock::time_point::max();
-      for (auto& w : m_workers)
-        if (w.job >= 0) {
-          fds.push_back({w.fd, POLLIN, 0});
-          busy.push_back(&w);
-          first_deadline = std::min(first_deadline, w.deadline);
-        }
-      if (busy.empty()) continue;
-      const int ready = ::poll(fds.data(), fds.size(), poll_timeout_ms(Clock::now(), first_deadline));
-      if (ready < 0 && errno != EINTR) throw system_failure("poll");
-
-      // 3. read what arrived; a reply is complete once its whole frame is in
-      for (std::size_t k = 0; ready > 0 && k < busy.size(); ++k) {
-        if (fds[k].revents == 0) continue;
-        Worker& w = *busy[k];
-        char buffer[65536];
-        const ssize_t got = ::read(w.fd, buffer, sizeof buffer);
-        if (got < 0 && (errno == EINTR || errno == EAGAIN)) continue;
-        if (got <= 0) {
-          lose(w, false, "");
-          continue;
-        }
-        w.inbox.append(buffer, static_cast<std::size_t>(got));
-        if (w.inbox.size() < 4) continue;
-        core::ByteReader header(std::string_view(w.inbox).substr(0, 4));
-        const std::uint32_t size = header.u32();
-        if (size > kMaxFrame || w.inbox.size() > 4 + std::size_t{size}) {
-          lose(w, true, "worker sent a malformed reply");
-          continue;
-        }
-        if (w.inbox.size() < 4 + std::size_t{size}) continue;
-        auto reply = decode_result(std::string_view(w.inbox).substr(4));
-        if (!reply || reply->index != static_cast<std::uint32_t>(w.job)) {
-          lose(w, true, "worker sent a malformed reply");
-          continue;
-        }
-        results[static_cast<std::size_t>(w.job)] = std::move(reply->evaluation);
-        ++finished;
-        w.job = -1;
-        w.inbox.clear();
-      }
-
-      // 4. kill what ran out of time
-      const auto now = Clock::now();
-      for (auto& w : m_workers)
-        if (w.job >= 0 && w.deadline <= now)
-          lose(w, true, "worker timed out after " + core::format_double(m_options.time_limit) + " s");
+    while (batch.finished < robots.size()) {
+      send_jobs(batch);
+      for (Worker* w : wait_for_replies()) read_reply(batch, *w);
+      kill_late(batch);
     }
   } catch (...) {
     abandon_jobs();
     throw;
   }
-  return results;
+  return std::move(batch.results);
+}
+
+// 1. one robot to each idle worker
+void ProcessPool::send_jobs(Batch& batch) {
+  for (auto& w : m_workers) {
+    if (batch.next >= batch.robots.size()) break;
+    if (w.job >= 0) continue;
+    const std::string job = encode_job(static_cast<std::uint32_t>(batch.next), batch.robots[batch.next]);
+    // a worker that is gone before it got the robot (killed while idle) is not the
+    // robot's fault: the robot gets one more try with a fresh worker
+    if (!hand_over(w, batch.next, job)) {
+      stop(w, false);
+      ++m_lost;
+      if (!hand_over(w, batch.next, job)) lose(batch, w, false, "");
+    }
+    ++batch.next;
+  }
+}
+
+bool ProcessPool::hand_over(Worker& worker, std::size_t index, const std::string& job) {
+  const auto limit = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(m_options.time_limit));
+  if (worker.pid < 0) start(worker);
+  worker.job = static_cast<long>(index);
+  worker.deadline = Clock::now() + limit;
+  return send_frame(worker.fd, job);
+}
+
+// 2. wait for a reply, an end or the first deadline; the busy workers with something to read
+std::vector<ProcessPool::Worker*> ProcessPool::wait_for_replies() {
+  std::vector<pollfd> fds;
+  std::vector<Worker*> busy;
+  Clock::time_point first_deadline = Clock::time_point::max();
+  for (auto& w : m_workers)
+    if (w.job >= 0) {
+      fds.push_back({w.fd, POLLIN, 0});
+      busy.push_back(&w);
+      first_deadline = std::min(first_deadline, w.deadline);
+    }
+  if (busy.empty()) return {};
+  const int ready = ::poll(fds.data(), fds.size(), poll_timeout_ms(Clock::now(), first_deadline));
+  if (ready < 0 && errno != EINTR) throw system_failure("poll");
+  std::vector<Worker*> readable;
+  for (std::size_t k = 0; ready > 0 && k < busy.size(); ++k)
+    if (fds[k].revents != 0) readable.push_back(busy[k]);
+  return readable;
+}
+
+// 3. read what arrived; a reply is complete once its whole frame is in
+void ProcessPool::read_reply(Batch& batch, Worker& worker) {
+  char buffer[65536];
+  const ssize_t got = ::read(worker.fd, buffer, sizeof buffer);
+  if (got < 0 && (errno == EINTR || errno == EAGAIN)) return;
+  if (got <= 0) {
+    lose(batch, worker, false, "");
+    return;
+  }
+  worker.inbox.append(buffer, static_cast<std::size_t>(got));
+  if (worker.inbox.size() < 4) return;
+  core::ByteReader header(std::string_view(worker.inbox).substr(0, 4));
+  const std::uint32_t size = header.u32();
+  if (size > kMaxFrame || worker.inbox.size() > 4 + std::size_t{size}) {
+    lose(batch, worker, true, "worker sent a malformed reply");
+    return;
+  }
+  if (worker.inbox.size() < 4 + std::size_t{size}) return;
+  auto reply = decode_result(std::string_view(worker.inbox).substr(4));
+  if (!reply || reply->index != static_cast<std::uint32_t>(worker.job)) {
+    lose(batch, worker, true, "worker sent a malformed reply");
+    return;
+  }
+  batch.results[static_cast<std::size_t>(worker.job)] = std::move(reply->evaluation);
+  ++batch.finished;
+  worker.job = -1;
+  worker.inbox.clear();
+}
+
+// 4. kill what ran out of time
+void ProcessPool::kill_late(Batch& batch) {
+  const auto now = Clock::now();
+  for (auto& w : m_workers)
+    if (w.job >= 0 && w.deadline <= now)
+      lose(batch, w, true, "worker timed out after " + core::format_double(m_options.time_limit) + " s");
+}
+
+void ProcessPool::lose(Batch& batch, Worker& worker, bool kill, std::string reason) {
+  const auto job = static_cast<std::size_t>(worker.job);
+  std::string ended = stop(worker, kill);
+  batch.results[job] = {0.0, reason.empty() ? std::move(ended) : std::move(reason)};
+  ++batch.finished;
+  ++m_lost;
 }
 
 }  // namespace adam::farm

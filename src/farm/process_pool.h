@@ -68,10 +68,34 @@ class ProcessPool final : public evo::Evaluator {
     std::chrono::steady_clock::time_point deadline;
   };
 
+  /// One call of evaluate: its robots, their results and how far it has got.
+  struct Batch {
+    const std::vector<robot::Robot>& robots;
+    std::vector<evo::Evaluation> results;  ///< one per robot, by index
+    std::size_t next = 0;                  ///< the first robot not yet handed out
+    std::size_t finished = 0;              ///< results in so far
+  };
+
   void start(Worker& worker);
   /// Ends the worker's process (killing it first if `kill`) and returns why it ended.
   std::string stop(Worker& worker, bool kill);
   void abandon_jobs();
+
+  // the steps of evaluate, in order
+  /// One robot to each idle worker.
+  void send_jobs(Batch& batch);
+  /// Waits for a reply, an end or the first deadline; the busy workers with something to read.
+  std::vector<Worker*> wait_for_replies();
+  /// Reads what the worker sent; its result is stored once the whole reply is in.
+  void read_reply(Batch& batch, Worker& worker);
+  /// Kills the workers that ran out of time.
+  void kill_late(Batch& batch);
+  /// Starts a worker in the slot if it is empty and gives it robot `index`, encoded as
+  /// `job`; false when the worker is gone.
+  bool hand_over(Worker& worker, std::size_t index, const std::string& job);
+  /// Stops the worker and scores its robot 0 with `reason`, or with how the process
+  /// ended if `reason` is empty.
+  void lose(Batch& batch, Worker& worker, bool kill, std::string reason);
 
   evo::EvaluateOne m_fn;
   PoolOptions m_options;
