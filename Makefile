@@ -15,6 +15,8 @@ PACKAGES      := cmake make g++ pkg-config libeigen3-dev libcli11-dev libtomlplu
                  nlohmann-json3-dev libode-dev libosmesa6-dev libopencv-dev libpng-dev ffmpeg \
                  libkainjow-mustache-dev libopenmpi-dev openmpi-bin libgtest-dev libbenchmark-dev
 TEST_PACKAGES := $(PACKAGES) chromium clang-14 libclang-rt-14-dev
+# the exports are read back by MuJoCo and by check_urdf
+TEST_PACKAGES += libmujoco-dev liburdfdom-tools
 
 # the tests read reports back with libxml2, and every build configures the tests
 PACKAGES      += libxml2-dev

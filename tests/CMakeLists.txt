@@ -86,3 +86,26 @@ adam_test(report_command_tests app/report_command_test.cpp app/report_browser_te
 unset(ADAM_TEST_PROPERTIES)
 target_compile_definitions(report_command_tests PRIVATE ADAM_REPORT_RUN="${ADAM_REPORT_RUN}")
 add_dependencies(report_command_tests adam)
+
+# the exporters' files are read back by the tools they are for: MuJoCo loads the MJCF,
+# check_urdf the URDF, libxml2 both; Debian's MuJoCo config also names qhull's headers,
+# which MuJoCo's own headers never include, so only the folders that exist are kept
+find_package(mujoco 2.2 QUIET)
+if(mujoco_FOUND)
+  get_target_property(ADAM_MUJOCO_INCLUDES mujoco::mujoco INTERFACE_INCLUDE_DIRECTORIES)
+  set(ADAM_MUJOCO_KEPT "")
+  foreach(dir IN LISTS ADAM_MUJOCO_INCLUDES)
+    if(EXISTS "${dir}")
+      list(APPEND ADAM_MUJOCO_KEPT "${dir}")
+    endif()
+  endforeach()
+  set_target_properties(mujoco::mujoco PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${ADAM_MUJOCO_KEPT}")
+  set(ADAM_TEST_LIBS adam_interop adam_app mujoco::mujoco LibXml2::LibXml2 ${OpenCV_LIBS})
+  adam_test(interop_tests interop/rigid_bodies_test.cpp interop/servo_test.cpp interop/mjcf_test.cpp
+    interop/urdf_test.cpp interop/formats_test.cpp interop/export_command_test.cpp)
+  target_link_libraries(interop_tests PRIVATE PkgConfig::ODE)
+else()
+  # make test installs libmujoco-dev; a build without it says so instead of skipping
+  add_test(NAME interop_tests_need_mujoco
+    COMMAND sh -c "echo 'the interop tests need MuJoCo: install libmujoco-dev (make test-deps)' >&2; exit 1")
+endif()

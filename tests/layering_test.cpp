@@ -22,7 +22,8 @@ const std::map<std::string, std::set<std::string>> kAllowed = {
     {"render", {"core"}},
     {"video", {"core"}},
     {"report", {"evo", "sim", "robot", "core"}},
-    {"app", {"core", "robot", "script", "sim", "evo", "render", "video", "report"}},
+    {"interop", {"sim", "robot", "core"}},
+    {"app", {"core", "robot", "script", "sim", "evo", "render", "video", "report", "interop"}},
 };
 
 // "sim" for a line `#include "sim/episode.h"`, else empty

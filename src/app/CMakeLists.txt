@@ -7,6 +7,7 @@ add_library(adam_app STATIC
   cmd_evolve.cpp
   cmd_render.cpp
   cmd_report.cpp
+  cmd_export.cpp
   baselines.cpp
   cli_options.cpp
   image_size.cpp
@@ -26,7 +27,7 @@ add_library(adam_app STATIC
   cli.cpp)
 find_package(tomlplusplus REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
-target_link_libraries(adam_app PUBLIC adam_script adam_sim adam_evo adam_render adam_video adam_report CLI11::CLI11
+target_link_libraries(adam_app PUBLIC adam_script adam_sim adam_evo adam_render adam_video adam_report adam_interop CLI11::CLI11
   tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)
 target_compile_definitions(adam_app PRIVATE ADAM_VERSION="${PROJECT_VERSION}")
 adam_embed_text(adam_app ${CMAKE_CURRENT_BINARY_DIR}/baselines_embedded.cpp app/baselines.h

@@ -48,6 +48,15 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
   auto* report_cmd = app.add_subcommand("report", "Write the HTML report of a run into RUN_DIR/report/");
   report_cmd->add_option("run_dir", report.run_dir, "Run folder of 'adam evolve'")->required();
 
+  ExportOptions export_options;
+  auto* export_cmd = app.add_subcommand("export", "Write a robot as MJCF (MuJoCo) or URDF for other simulators");
+  export_cmd->add_option("robot", export_options.robot, "Robot script (.adam)")->required();
+  export_cmd->add_option("--config", export_options.config, "Config file (TOML) whose [simulation] section sets the physics");
+  auto* mjcf = export_cmd->add_option("--mjcf", export_options.mjcf, "Write an MJCF model (MuJoCo) to this file");
+  auto* urdf = export_cmd->add_option("--urdf", export_options.urdf, "Write a URDF robot description to this file");
+  export_cmd->add_option("-o,--out", export_options.out, "Write to this file in the format of its extension (.xml, .mjcf, .urdf)")
+      ->excludes(mjcf)->excludes(urdf);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -60,6 +69,7 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
   if (evo_cmd->parsed()) return run_evolve(evolve, out, err);
   if (render_cmd->parsed()) return run_render(render, out, err);
   if (report_cmd->parsed()) return run_report(report, out, err);
+  if (export_cmd->parsed()) return run_export(export_options, out, err);
   return kExitUsage;
 }
 

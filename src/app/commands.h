@@ -65,6 +65,16 @@ struct ReportOptions {
 /// Writes RUN_DIR/report/index.html and its files; `adam evolve` calls it when a run ends.
 int run_report(const ReportOptions& options, std::ostream& out, std::ostream& err);
 
+struct ExportOptions {
+  std::string robot;
+  std::string config;  ///< TOML file with a [simulation] section; empty = defaults
+  std::string mjcf;    ///< MJCF output (MuJoCo); empty = none
+  std::string urdf;    ///< URDF output; empty = none
+  std::string out;     ///< output whose extension names the format (.xml or .mjcf, .urdf); empty = none
+};
+/// Writes the robot as MJCF and/or URDF, each file replaced atomically.
+int run_export(const ExportOptions& options, std::ostream& out, std::ostream& err);
+
 /// Parses argv and runs the chosen command.
 int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& err);
 

@@ -1,0 +1,71 @@
+#include <ostream>
+#include <utility>
+#include <vector>
+
+#include "app/commands.h"
+#include "app/config.h"
+#include "app/files.h"
+#include "interop/formats.h"
+#include "script/script.h"
+
+namespace adam::app {
+
+int run_export(const ExportOptions& options, std::ostream& out, std::ostream& err) {
+  // what to write where, the format of --out from its extension
+  std::vector<std::pair<interop::Format, std::string>> outputs;
+  if (!options.mjcf.empty()) outputs.emplace_back(interop::Format::mjcf, options.mjcf);
+  if (!options.urdf.empty()) outputs.emplace_back(interop::Format::urdf, options.urdf);
+  if (!options.out.empty()) {
+    const auto format = interop::format_from_path(options.out);
+    if (!format) {
+      err << "adam export: cannot tell the format of '" << options.out
+          << "' from its extension: expected .xml or .mjcf (MJCF) or .urdf (URDF), or use --mjcf or --urdf\n";
+      return kExitUsage;
+    }
+    outputs.emplace_back(*format, options.out);
+  }
+  if (outputs.empty()) {
+    err << "adam export: nothing to write: give --mjcf F.xml, --urdf F.urdf or --out F\n";
+    return kExitUsage;
+  }
+
+  const auto config = load_config(options.config);
+  if (!config) {
+    err << core::format_all(config.diagnostics());
+    return kExitInvalid;
+  }
+  const sim::Settings& settings = config->simulation;
+  const auto text = read_text_file(options.robot);
+  if (!text) {
+    err << core::format_all(text.diagnostics());
+    return kExitInvalid;
+  }
+  const auto loaded = script::load(*text, options.robot, {settings.cube_size, settings.cube_mass});
+  if (!loaded) {
+    err << core::format_all(loaded.diagnostics());
+    return kExitInvalid;
+  }
+
+  // every text made before any file is written
+  std::vector<std::string> texts;
+  for (const auto& [format, path] : outputs) {
+    auto made = interop::export_robot(format, loaded->robot, loaded->paths, settings);
+    if (!made) {
+      err << core::format_all(made.diagnostics());
+      return kExitInvalid;
+    }
+    texts.push_back(std::move(made).value());
+  }
+  for (std::size_t i = 0; i < outputs.size(); ++i) {
+    const auto& [format, path] = outputs[i];
+    const auto written = write_text_file(path, texts[i]);
+    if (!written) {
+      err << core::format_all(written.diagnostics());
+      return kExitInvalid;
+    }
+    out << loaded->robot.name << ": " << interop::format_name(format) << " written to " << path << "\n";
+  }
+  return kExitOk;
+}
+
+}  // namespace adam::app
