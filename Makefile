@@ -81,6 +81,7 @@ bench: build
 	$(BUILD)/tests/bench_sim
 	$(BUILD)/tests/bench_render
 	$(BUILD)/tests/bench_video_memory
+	$(BUILD)/tests/bench_export
 
 clean:
 	rm -rf $(BUILD) $(SANITIZE_BUILD)

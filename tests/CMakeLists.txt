@@ -58,6 +58,8 @@ if(NOT ADAM_SANITIZE AND NOT ADAM_FUZZ)
   target_compile_definitions(bench_render PRIVATE ADAM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   add_executable(bench_video_memory bench/video_memory.cpp)
   target_link_libraries(bench_video_memory PRIVATE adam_flags adam_video)
+  add_executable(bench_export bench/export_bench.cpp)
+  target_link_libraries(bench_export PRIVATE adam_flags adam_interop adam_evo benchmark::benchmark)
 endif()
 
 # the script library only for the test that saved robots read back
@@ -104,6 +106,11 @@ if(mujoco_FOUND)
   adam_test(interop_tests interop/rigid_bodies_test.cpp interop/servo_test.cpp interop/mjcf_test.cpp
     interop/urdf_test.cpp interop/formats_test.cpp interop/export_command_test.cpp)
   target_link_libraries(interop_tests PRIVATE PkgConfig::ODE)
+  if(NOT ADAM_SANITIZE AND NOT ADAM_FUZZ)
+    # the same gaits in MuJoCo and in Adam (tests/bench/mujoco_crosscheck.sh runs it)
+    add_executable(bench_mujoco_crosscheck bench/mujoco_crosscheck.cpp)
+    target_link_libraries(bench_mujoco_crosscheck PRIVATE adam_flags adam_interop adam_app mujoco::mujoco)
+  endif()
 else()
   # make test installs libmujoco-dev; a build without it says so instead of skipping
   add_test(NAME interop_tests_need_mujoco
