@@ -92,6 +92,10 @@ void write_body_content(detail::XmlWriter& w, const BodyTree& tree, const TreeBo
   }
 }
 
+const core::Vec3& centre(const BodyTree& tree, const TreeBody& b) {
+  return tree.rigid.bodies[static_cast<std::size_t>(b.body)].centre;
+}
+
 void write_bodies(detail::XmlWriter& w, const BodyTree& tree) {
   // the order is depth-first: close bodies until the innermost open one is the parent
   std::vector<int> open;
@@ -101,12 +105,9 @@ void write_bodies(detail::XmlWriter& w, const BodyTree& tree) {
       w.close();
       open.pop_back();
     }
-    const sim::RigidBody& body = tree.rigid.bodies[static_cast<std::size_t>(b.body)];
-    const core::Vec3 pos =
-        b.parent < 0 ? body.centre
-                     : core::Vec3(body.centre -
-                                  tree.rigid.bodies[static_cast<std::size_t>(tree.order[static_cast<std::size_t>(b.parent)].body)]
-                                      .centre);
+    // a body's frame is its centre with the world's axes, placed relative to its parent's
+    core::Vec3 pos = centre(tree, b);
+    if (b.parent >= 0) pos -= centre(tree, tree.order[static_cast<std::size_t>(b.parent)]);
     w.open("body", {{"name", b.name}, {"pos", numbers(pos)}});
     write_body_content(w, tree, b);
     open.push_back(static_cast<int>(i));

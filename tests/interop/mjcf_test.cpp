@@ -160,6 +160,37 @@ TEST(Mjcf, MujocoAgreesOnAThousandRandomRobots) {
   for (const auto& t : testing::random_robots(1000, 21)) expect_mujoco_agrees(t, sim::Settings{});
 }
 
+// a joint's value is the hinge angle theta: set to any angle, MuJoCo puts the cubes where
+// Adam's assembly at those angles puts them
+TEST(Mjcf, JointValuesAreHingeAngles) {
+  core::Rng rng(41);
+  auto robots = testing::example_robots();
+  for (auto& t : testing::random_robots(300, 42)) robots.push_back(std::move(t));
+  for (const auto& t : robots) {
+    SCOPED_TRACE(t.label);
+    const BodyTree tree = tree_of(t, sim::Settings{});
+    const MujocoModel mj(write_mjcf(tree));
+    ASSERT_TRUE(mj.ok()) << mj.error();
+    const testing::Bent b = testing::bent(t.robot, {}, rng);
+    for (std::size_t j = 0; j < tree.rigid.hinges.size(); ++j) {
+      const int module = tree.rigid.hinges[j].module;
+      const int jid = mj.id(mjOBJ_JOINT, tree.paths[static_cast<std::size_t>(module)]);
+      mj.data()->qpos[mj.model()->jnt_qposadr[jid]] = core::deg_to_rad(b.robot.modules[static_cast<std::size_t>(module)].angle);
+    }
+    mj_kinematics(mj.model(), mj.data());
+    for (std::size_t c = 0; c < b.cubes.size(); ++c) {
+      const int g = mj.id(mjOBJ_GEOM, tree.cube_names[c]);
+      EXPECT_LE((vec3(mj.data()->geom_xpos + 3 * g) - b.cubes[c].position).norm(), kTolerance) << tree.cube_names[c];
+      EXPECT_LE((mat3(mj.data()->geom_xmat + 9 * g) - b.cubes[c].rotation).cwiseAbs().maxCoeff(), kTolerance)
+          << tree.cube_names[c];
+    }
+  }
+}
+
+TEST(Mjcf, MujocoAgreesOnRobotsOfAHundredModules) {
+  for (const auto& t : testing::random_robots(3, 23, {}, 100, 100)) expect_mujoco_agrees(t, sim::Settings{});
+}
+
 TEST(Mjcf, MujocoAgreesUnderOtherSettings) {
   sim::Settings s;
   s.cube_size = 0.1;

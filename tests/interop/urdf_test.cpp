@@ -9,6 +9,7 @@
 #include <sys/wait.h>
 
 #include <cstdio>
+#include <functional>
 #include <map>
 #include <sstream>
 
@@ -238,6 +239,19 @@ void expect_check_urdf_agrees(const std::vector<testing::TestRobot>& robots) {
 
 Mat3 about(const Vec3& axis, double angle) { return Eigen::AngleAxisd(angle, axis.normalized()).toRotationMatrix(); }
 
+// every link placed from the root's start pose down the joints at `angle` of each
+std::map<std::string, Pose> link_poses(const Urdf& urdf, const std::function<double(const UrdfJoint&)>& angle) {
+  std::map<std::string, Pose> pose{{urdf.start_link, urdf.start}};
+  for (const UrdfJoint& j : urdf.joints) {
+    if (!pose.count(j.parent)) {
+      ADD_FAILURE() << j.name << ": parent after child";
+      continue;
+    }
+    pose[j.child] = pose[j.parent] * j.origin * Pose{about(j.axis, angle(j)), Vec3::Zero()};
+  }
+  return pose;
+}
+
 void expect_urdf_agrees(const TestRobot& t, const sim::Settings& s) {
   SCOPED_TRACE(t.label);
   auto made = body_tree(t.robot, t.paths, s);
@@ -248,14 +262,11 @@ void expect_urdf_agrees(const TestRobot& t, const sim::Settings& s) {
   ASSERT_EQ(urdf.links.size(), tree.rigid.bodies.size());
   ASSERT_EQ(urdf.joints.size(), tree.rigid.hinges.size());
 
-  // every link placed from the root's start pose down the joints at their rest angles
-  std::map<std::string, Pose> pose{{urdf.start_link, urdf.start}};
+  // at their rest angles the joints give the start pose
   EXPECT_EQ(urdf.start_link, tree.order.front().name);
-  for (const UrdfJoint& j : urdf.joints) {
-    ASSERT_TRUE(pose.count(j.parent)) << j.name << ": parent after child";
-    const double rest = j.oscillator.count("rest") ? j.oscillator.at("rest") : j.spring.at("rest");
-    pose[j.child] = pose[j.parent] * j.origin * Pose{about(j.axis, rest), Vec3::Zero()};
-  }
+  const auto pose = link_poses(urdf, [](const UrdfJoint& j) {
+    return j.oscillator.count("rest") ? j.oscillator.at("rest") : j.spring.at("rest");
+  });
   for (const TreeBody& b : tree.order) {
     const sim::RigidBody& body = tree.rigid.bodies[static_cast<std::size_t>(b.body)];
     ASSERT_TRUE(urdf.links.count(b.name)) << b.name;
@@ -324,6 +335,39 @@ TEST(Urdf, TheExamplesPlaceEveryCubeAtItsStartPose) {
 
 TEST(Urdf, AThousandRandomRobotsPlaceEveryCubeAtItsStartPose) {
   for (const auto& t : testing::random_robots(1000, 31)) expect_urdf_agrees(t, sim::Settings{});
+}
+
+// a joint's value is the hinge angle theta: at any angles, the links put the cubes where
+// Adam's assembly at those angles puts them
+TEST(Urdf, JointValuesAreHingeAngles) {
+  core::Rng rng(51);
+  auto robots = testing::example_robots();
+  for (auto& t : testing::random_robots(300, 52)) robots.push_back(std::move(t));
+  for (const auto& t : robots) {
+    SCOPED_TRACE(t.label);
+    const auto tree = body_tree(t.robot, t.paths, sim::Settings{});
+    ASSERT_TRUE(tree.ok());
+    const Urdf urdf = read_urdf(write_urdf(*tree));
+    const testing::Bent b = testing::bent(t.robot, {}, rng);
+    const auto pose = link_poses(urdf, [&](const UrdfJoint& j) {
+      const auto m = std::find(tree->paths.begin(), tree->paths.end(), j.name) - tree->paths.begin();
+      return core::deg_to_rad(b.robot.modules[static_cast<std::size_t>(m)].angle);
+    });
+    for (const TreeBody& body : tree->order)
+      for (int c : tree->rigid.bodies[static_cast<std::size_t>(body.body)].cubes) {
+        const std::string& name = tree->cube_names[static_cast<std::size_t>(c)];
+        const Pose world = pose.at(body.name) * urdf.links.at(body.name).visuals.at(name);
+        EXPECT_LE((world.position - b.cubes[static_cast<std::size_t>(c)].position).norm(), kTolerance) << name;
+        EXPECT_LE((world.rotation - b.cubes[static_cast<std::size_t>(c)].rotation).cwiseAbs().maxCoeff(), kTolerance)
+            << name;
+      }
+  }
+}
+
+TEST(Urdf, RobotsOfAHundredModulesPlaceEveryCubeAtItsStartPose) {
+  const auto robots = testing::random_robots(3, 33, {}, 100, 100);
+  for (const auto& t : robots) expect_urdf_agrees(t, sim::Settings{});
+  expect_check_urdf_agrees(robots);
 }
 
 TEST(Urdf, CheckUrdfAcceptsEveryExampleAndPrintsItsTree) {
