@@ -26,8 +26,9 @@ const std::map<std::string, std::set<std::string>> kAllowed = {
     {"video", {"core"}},
     {"media", {"render", "video", "sim", "robot", "core"}},
     {"runs", {"script", "sim", "evo", "robot", "core"}},
+    {"interop", {"sim", "robot", "core"}},
     {"report", {"runs", "media", "sim", "evo", "robot", "core"}},
-    {"app", {"report", "runs", "media", "farm", "render", "video", "script", "sim", "evo", "robot", "core"}},
+    {"app", {"report", "runs", "media", "interop", "farm", "render", "video", "script", "sim", "evo", "robot", "core"}},
 };
 
 // the include prefix of each third-party library, and the one subsystem that may use it
@@ -103,7 +104,7 @@ TEST(Layering, IncludesFollowTheDependencyDirection) {
 TEST(Layering, TheTableHasNoCycles) {
   // each subsystem may include only subsystems listed before it
   std::vector<std::string> order = {"core", "robot", "script", "sim", "evo", "farm", "render",
-                                    "video", "media", "runs", "report", "app"};
+                                    "video", "media", "runs", "interop", "report", "app"};
   ASSERT_EQ(order.size(), kAllowed.size());
   for (std::size_t i = 0; i < order.size(); ++i)
     for (const auto& dep : kAllowed.at(order[i])) {

@@ -8,10 +8,11 @@ add_library(adam_app STATIC
   cmd_evolve.cpp
   cmd_render.cpp
   cmd_report.cpp
+  cmd_export.cpp
   image_size.cpp
   interrupt.cpp
   progress.cpp)
-target_link_libraries(adam_app PUBLIC adam_farm adam_report CLI11::CLI11)
+target_link_libraries(adam_app PUBLIC adam_farm adam_report adam_interop CLI11::CLI11)
 
 add_executable(adam main.cpp)
 target_link_libraries(adam PRIVATE adam_app)

@@ -68,6 +68,9 @@ void replace_subtree(Robot& robot, int index, const Robot& piece);
 /// The default name of module `index`: "m0", "m1", ... (preorder).
 std::string default_name(int index);
 
+/// Default names of all modules, the paths of a robot that carries no names.
+std::vector<std::string> default_names(const Robot& robot);
+
 /// Control fields of non-powered modules reset to their unset values, so that two
 /// robots that behave the same compare equal and print the same.
 void clear_unused_control(Robot& robot);

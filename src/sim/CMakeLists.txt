@@ -5,6 +5,7 @@ pkg_check_modules(ODE REQUIRED IMPORTED_TARGET GLOBAL ode)
 add_library(adam_sim STATIC
   settings.cpp
   controller.cpp
+  rigid_bodies.cpp
   episode.cpp
   detail/body_plan.cpp
   detail/ode_setup.cpp
