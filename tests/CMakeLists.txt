@@ -48,7 +48,7 @@ adam_test(runs_tests runs/config_test.cpp runs/saved_robots_test.cpp)
 set(ADAM_TEST_LIBS adam_app ${OpenCV_LIBS})
 adam_test(app_tests app/cli_test.cpp app/examples_test.cpp app/simulate_test.cpp
   app/fuzz_replay_test.cpp fuzz/checks.cpp layering_test.cpp docs_test.cpp
-  app/render_command_test.cpp app/evolve_test.cpp app/mpi_test.cpp app/faults_test.cpp)
+  app/render_command_test.cpp app/evolve_test.cpp app/mpi_test.cpp app/faults_test.cpp app/hardening_test.cpp)
 add_dependencies(app_tests adam adam_with_faults)
 
 set(ADAM_TEST_LIBS adam_sim adam_script)

@@ -10,6 +10,7 @@ add_library(adam_app STATIC
   cmd_report.cpp
   cmd_export.cpp
   image_size.cpp
+  outputs.cpp
   interrupt.cpp
   progress.cpp)
 target_link_libraries(adam_app PUBLIC adam_farm adam_report adam_interop CLI11::CLI11)

@@ -1,5 +1,8 @@
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <ostream>
+#include <string>
+#include <vector>
 
 #include "app/cli_options.h"
 #include "app/commands.h"
@@ -7,20 +10,65 @@
 
 namespace adam::app {
 
+namespace {
+
+// the number of single-letter edits from `a` to `b`
+std::size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t above = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diagonal = above;
+    }
+  }
+  return row[b.size()];
+}
+
+// "unknown command 'chek'; did you mean 'check'?" for a first word that names no command
+std::string unknown_command(const CLI::App& app, int argc, const char* const* argv) {
+  if (argc < 2 || argv[1][0] == '-' || argv[1][0] == '\0') return {};
+  const std::string word = argv[1];
+  std::string nearest;
+  std::size_t best = 3;  // suggest only what is a couple of letters away
+  for (const CLI::App* sub : app.get_subcommands({})) {
+    if (sub->get_name() == word) return {};
+    const std::size_t d = edit_distance(word, sub->get_name());
+    if (d < best) {
+      best = d;
+      nearest = sub->get_name();
+    }
+  }
+  return "adam: unknown command '" + word + "'" + (nearest.empty() ? "" : "; did you mean '" + nearest + "'?") +
+         "\n(adam --help lists the commands)\n";
+}
+
+}  // namespace
+
 int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& err, EvaluatorFactory evaluator) {
   CLI::App app{"Adam: co-evolve the body and brain of modular hinge robots, simulate them, and show the results."};
   app.name("adam");
   app.set_version_flag("--version", std::string("adam ") + core::version());
   app.require_subcommand(1);
-  app.footer("Run 'adam COMMAND --help' for the options of one command.");
+  app.footer(
+      "Run 'adam COMMAND --help' for the options of one command.\n"
+      "Exit codes: 0 ok, 1 invalid input or a failed run, 2 bad usage, 130 interrupted (Ctrl-C), 143 stopped by "
+      "SIGTERM.");
 
   CheckOptions check;
   auto* check_cmd = app.add_subcommand("check", "Parse and validate robot scripts; print a summary of each robot");
-  check_cmd->add_option("files", check.files, "Robot scripts (.adam)")->required();
+  check_cmd->add_option("files", check.files, "Robot scripts (.adam; - for standard input)")
+      ->required()
+      ->check(path_validator());
 
   FmtOptions fmt;
   auto* fmt_cmd = app.add_subcommand("fmt", "Print a robot script in canonical form");
-  fmt_cmd->add_option("file", fmt.file, "Robot script (.adam)")->required();
+  fmt_cmd->add_option("file", fmt.file, "Robot script (.adam; - for standard input)")
+      ->required()
+      ->check(path_validator());
   auto* in_place = fmt_cmd->add_flag("-i,--in-place", fmt.in_place, "Rewrite the file instead of printing it");
   fmt_cmd->add_flag("--check", fmt.check, "Only check: exit 1 if the file is not in canonical form")->excludes(in_place);
 
@@ -31,9 +79,12 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
   EvolveOptions evolve;
   evolve.evaluator = std::move(evaluator);
   auto* evo_cmd = app.add_subcommand("evolve", "Co-evolve robots' bodies and controllers; write a run folder");
-  evo_cmd->add_option("config", evolve.config, "Config file (TOML): seed, [evolution], [simulation]; defaults if none");
-  evo_cmd->add_option("--out", evolve.out, "Run folder (default out/<config name>-<seed>); must be empty or new");
-  auto* resume = evo_cmd->add_option("--resume", evolve.resume, "Continue the run in this folder from its checkpoint");
+  evo_cmd->add_option("config", evolve.config, "Config file (TOML): seed, [evolution], [simulation]; defaults if none")
+      ->check(path_validator());
+  evo_cmd->add_option("--out", evolve.out, "Run folder (default out/<config name>-<seed>); must be empty or new")
+      ->check(path_validator());
+  auto* resume = evo_cmd->add_option("--resume", evolve.resume, "Continue the run in this folder from its checkpoint")
+                     ->check(path_validator());
   evo_cmd->add_option("--workers", evolve.workers, "Evaluation processes (default: the config's; 0 = one per core)")
       ->check(CLI::Range(0, 256));
   evo_cmd->add_flag("-q,--quiet", evolve.quiet, "No progress output");
@@ -48,17 +99,28 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
 
   ReportOptions report;
   auto* report_cmd = app.add_subcommand("report", "Write the HTML report of a run into RUN_DIR/report/");
-  report_cmd->add_option("run_dir", report.run_dir, "Run folder of 'adam evolve'")->required();
+  report_cmd->add_option("run_dir", report.run_dir, "Run folder of 'adam evolve'")->required()->check(path_validator());
 
   ExportOptions export_options;
   auto* export_cmd = app.add_subcommand("export", "Write a robot as MJCF (MuJoCo) or URDF for other simulators");
-  export_cmd->add_option("robot", export_options.robot, "Robot script (.adam)")->required();
-  export_cmd->add_option("--config", export_options.config, "Config file (TOML) whose [simulation] section sets the physics");
-  auto* mjcf = export_cmd->add_option("--mjcf", export_options.mjcf, "Write an MJCF model (MuJoCo) to this file");
-  auto* urdf = export_cmd->add_option("--urdf", export_options.urdf, "Write a URDF robot description to this file");
+  export_cmd->add_option("robot", export_options.robot, "Robot script (.adam; - for standard input)")
+      ->required()
+      ->check(path_validator());
+  export_cmd->add_option("--config", export_options.config, "Config file (TOML) whose [simulation] section sets the physics")
+      ->check(path_validator());
+  auto* mjcf = export_cmd->add_option("--mjcf", export_options.mjcf, "Write an MJCF model (MuJoCo) to this file")
+                   ->check(path_validator());
+  auto* urdf = export_cmd->add_option("--urdf", export_options.urdf, "Write a URDF robot description to this file")
+                   ->check(path_validator());
   export_cmd->add_option("-o,--out", export_options.out, "Write to this file in the format of its extension (.xml, .mjcf, .urdf)")
-      ->excludes(mjcf)->excludes(urdf);
+      ->excludes(mjcf)
+      ->excludes(urdf)
+      ->check(path_validator());
 
+  if (const std::string unknown = unknown_command(app, argc, argv); !unknown.empty()) {
+    err << unknown;
+    return kExitUsage;
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

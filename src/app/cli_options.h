@@ -1,5 +1,5 @@
 #pragma once
-// Command-line options shared by the commands that draw pictures.
+// Command-line options of the commands that take many, and the validators they share.
 
 #include <CLI/CLI.hpp>
 #include <string>
@@ -8,8 +8,11 @@
 
 namespace adam::app {
 
-/// Accepts "WxH" sizes such as 640x480.
-CLI::Validator image_size_validator();
+/// Accepts "WxH" sizes such as 640x480 (`even`: both sides even, as movies need).
+CLI::Validator image_size_validator(bool even);
+
+/// Refuses an empty path (`--out ""`), which would otherwise mean "none".
+CLI::Validator path_validator();
 
 /// Accepts the camera names chase, top and fixed.
 CLI::Validator camera_validator();

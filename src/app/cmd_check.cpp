@@ -2,6 +2,7 @@
 
 #include "app/commands.h"
 #include "core/files.h"
+#include "core/limits.h"
 #include "core/numbers.h"
 #include "robot/stats.h"
 #include "script/script.h"
@@ -27,19 +28,19 @@ void print_summary(const std::string& file, const script::Loaded& loaded, std::o
 int run_check(const CheckOptions& options, std::ostream& out, std::ostream& err) {
   int code = kExitOk;
   for (const auto& file : options.files) {
-    const auto text = core::read_text_file(file);
+    const auto text = core::read_text_file(file, core::kMaxScriptBytes);
     if (!text) {
       err << core::format_all(text.diagnostics());
       code = kExitInvalid;
       continue;
     }
-    const auto loaded = script::load(*text, file);
+    const auto loaded = script::load(*text, core::display_name(file));
     if (!loaded) {
       err << core::format_all(loaded.diagnostics());
       code = kExitInvalid;
       continue;
     }
-    print_summary(file, *loaded, out);
+    print_summary(core::display_name(file), *loaded, out);
   }
   return code;
 }

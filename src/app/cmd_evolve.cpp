@@ -32,7 +32,8 @@ struct Setup {
   runs::RunConfig config;
   std::optional<evo::Evolution> run;  ///< restored state; empty for a new run
   runs::RunRecord record;
-  bool fresh = true;  ///< no baselines measured yet
+  bool fresh = true;                  ///< no baselines measured yet
+  std::optional<runs::RunLock> lock;  ///< held while the run works in its folder
 };
 
 int fail(std::ostream& err, const core::Diagnostics& d) {
@@ -47,16 +48,23 @@ core::Result<Setup> new_run(const EvolveOptions& o) {
   s.config = *config;
   s.record.config_name = o.config.empty() ? "default" : fs::path(o.config).stem().string();
   s.dir = o.out.empty() ? "out/" + s.record.config_name + "-" + std::to_string(s.config.seed) : o.out;
-  if (auto c = runs::create_run_folder(s.dir, s.config); !c) return c.diagnostics();
+  auto lock = runs::create_run_folder(s.dir, s.config);
+  if (!lock) return lock.diagnostics();
+  s.lock.emplace(std::move(lock).value());
   s.record.clock.started = core::utc_now();
   return s;
 }
 
 core::Result<Setup> resumed_run(const EvolveOptions& o) {
+  std::error_code ec;
+  if (!fs::is_directory(o.resume, ec)) return core::error_at(o.resume, 0, 0, "holds no run to resume (no such folder)");
+  auto lock = runs::RunLock::acquire(o.resume);
+  if (!lock) return lock.diagnostics();
   runs::remove_stale_temp_files(o.resume);
   auto folder = runs::read_run_folder(o.resume, runs::Need::config);
   if (!folder) return folder.diagnostics();
   Setup s;
+  s.lock.emplace(std::move(lock).value());
   s.dir = o.resume;
   s.config = folder->config;
   if (folder->run) {
@@ -101,10 +109,14 @@ std::string baseline_text(const runs::RunRecord& record) {
 
 // the run itself, whichever evaluator spreads the work
 int evolve(Setup& s, evo::Evaluator& pool, int workers, const EvolveOptions& options, std::ostream& out,
-           std::ostream& err) {
+           std::ostream& err, bool under_mpi = false) {
   Progress progress(err, ::isatty(STDERR_FILENO) != 0, options.quiet);
   s.record.clock.workers = workers;
   InterruptGuard interrupt;
+  // an MPI launcher may kill every rank soon after it passes on a signal: say it first
+  if (under_mpi)
+    interrupt.say_at_once("\nadam: stopping; the last checkpoint is intact. Resume with:\n  adam evolve --resume " +
+                          s.dir + "\n");
   const auto session_start = Clock::now();
   std::int64_t session_evaluations = 0;
 
@@ -116,6 +128,7 @@ int evolve(Setup& s, evo::Evaluator& pool, int workers, const EvolveOptions& opt
     s.run.emplace(std::move(created).value());
   }
   evo::Evolution& run = *s.run;
+  run.set_context(runs::write_config(s.config));  // the checkpoint belongs to this config
   const std::string baselines = baseline_text(s.record);
   progress.say((s.fresh ? "evolving into " : "resuming ") + s.dir + " (" + std::to_string(workers) +
                " workers; baselines: " + baselines + ")");
@@ -147,7 +160,8 @@ int evolve(Setup& s, evo::Evaluator& pool, int workers, const EvolveOptions& opt
     progress.update(run.iteration(), run.config().iterations, run.best().fitness, rate, left * per_iteration);
     if (InterruptGuard::interrupted()) {
       progress.finish();
-      err << "adam: interrupted after iteration " << run.iteration() << "; the checkpoint is saved. Resume with:\n"
+      err << "adam: " << interrupt_name(InterruptGuard::signal_number()) << " after iteration " << run.iteration()
+          << "; the checkpoint is saved. Resume with:\n"
           << "  adam evolve --resume " << s.dir << "\n";
       return 128 + InterruptGuard::signal_number();
     }
@@ -160,8 +174,13 @@ int evolve(Setup& s, evo::Evaluator& pool, int workers, const EvolveOptions& opt
     return kExitInvalid;
   }
   progress.finish();
-  if (!options.no_report)
-    if (const int reported = run_report({s.dir}, out, err); reported != kExitOk) return reported;
+  if (!options.no_report) {
+    if (const int reported = write_report(s.dir, out, err); reported != kExitOk) {
+      if (InterruptGuard::interrupted())
+        err << "adam: the run is complete; make its report with 'adam report " << s.dir << "'\n";
+      return reported;
+    }
+  }
   const auto& best = run.best();
   out << "best robot: id " << best.id << ", " << core::format_fixed(best.fitness, 3) << " m in "
       << core::format_double(seconds) << " s (baselines: " << baselines << ")\n"
@@ -184,7 +203,9 @@ int evolve_in_pool(Setup& setup, const EvolveOptions& options, std::ostream& out
 int evolve_mpi(const EvolveOptions& options, std::ostream& out, std::ostream& err) {
   farm::MpiSession mpi(nullptr, nullptr);
   if (mpi.rank() > 0) {
-    std::signal(SIGINT, SIG_IGN);  // Ctrl-C is rank 0's to handle
+    // Ctrl-C and SIGTERM are rank 0's to handle; this rank ends when told to stop
+    std::signal(SIGINT, SIG_IGN);
+    std::signal(SIGTERM, SIG_IGN);
     const std::string settings = farm::broadcast_from_root("");
     if (settings.empty()) return kExitInvalid;  // rank 0 could not start the run
     const auto config = runs::parse_config(settings, "settings from rank 0");
@@ -197,8 +218,11 @@ int evolve_mpi(const EvolveOptions& options, std::ostream& out, std::ostream& er
   if (!setup) return fail(err, setup.diagnostics());
   // a single rank keeps the worker processes, and with them the crash and hang guards
   if (mpi.size() < 2) return evolve_in_pool(*setup, options, out, err);
+  if (options.workers)
+    err << "adam: --workers has no effect under MPI with " << mpi.size()
+        << " ranks: each rank but rank 0 evaluates one robot at a time\n";
   farm::MpiEvaluator evaluator(mpi.size());
-  return evolve(*setup, evaluator, evaluator.workers(), options, out, err);
+  return evolve(*setup, evaluator, evaluator.workers(), options, out, err, true);
 }
 
 }  // namespace

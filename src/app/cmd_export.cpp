@@ -3,8 +3,10 @@
 #include <vector>
 
 #include "app/commands.h"
+#include "app/outputs.h"
 #include "core/atomic_file.h"
 #include "core/files.h"
+#include "core/limits.h"
 #include "interop/formats.h"
 #include "runs/config.h"
 #include "script/script.h"
@@ -30,18 +32,24 @@ int run_export(const ExportOptions& options, std::ostream& out, std::ostream& er
     return kExitUsage;
   }
 
+  std::vector<Output> checked_outputs;
+  for (const auto& [format, path] : outputs) checked_outputs.push_back({"output", path, {}});
+  if (auto checked = check_outputs({options.robot, options.config}, checked_outputs); !checked) {
+    err << core::format_all(checked.diagnostics());
+    return kExitInvalid;
+  }
   const auto config = runs::load_config(options.config);
   if (!config) {
     err << core::format_all(config.diagnostics());
     return kExitInvalid;
   }
   const sim::Settings& settings = config->simulation;
-  const auto text = core::read_text_file(options.robot);
+  const auto text = core::read_text_file(options.robot, core::kMaxScriptBytes);
   if (!text) {
     err << core::format_all(text.diagnostics());
     return kExitInvalid;
   }
-  const auto loaded = script::load(*text, options.robot, {settings.cube_size, settings.cube_mass});
+  const auto loaded = script::load(*text, core::display_name(options.robot), {settings.cube_size, settings.cube_mass});
   if (!loaded) {
     err << core::format_all(loaded.diagnostics());
     return kExitInvalid;

@@ -3,17 +3,22 @@
 #include "app/commands.h"
 #include "core/atomic_file.h"
 #include "core/files.h"
+#include "core/limits.h"
 #include "script/script.h"
 
 namespace adam::app {
 
 int run_fmt(const FmtOptions& options, std::ostream& out, std::ostream& err) {
-  const auto text = core::read_text_file(options.file);
+  if (options.in_place && options.file == core::kStandardInput) {
+    err << "adam fmt: -i rewrites a file; standard input has none (print the canonical form instead)\n";
+    return kExitUsage;
+  }
+  const auto text = core::read_text_file(options.file, core::kMaxScriptBytes);
   if (!text) {
     err << core::format_all(text.diagnostics());
     return kExitInvalid;
   }
-  const auto canonical = script::format(*text, options.file);
+  const auto canonical = script::format(*text, core::display_name(options.file));
   if (!canonical) {
     err << core::format_all(canonical.diagnostics());
     return kExitInvalid;

@@ -2,8 +2,10 @@
 
 #include "app/commands.h"
 #include "app/image_size.h"
+#include "app/outputs.h"
 #include "core/atomic_file.h"
 #include "core/files.h"
+#include "core/limits.h"
 #include "media/shader_files.h"
 #include "media/still.h"
 #include "script/script.h"
@@ -12,18 +14,22 @@
 namespace adam::app {
 
 int run_render(const RenderOptions& options, std::ostream& out, std::ostream& err) {
+  if (auto checked = check_outputs({options.file, options.shaders}, {{"--png", options.png, {".png"}}}); !checked) {
+    err << core::format_all(checked.diagnostics());
+    return kExitInvalid;
+  }
   const auto size = parse_image_size(options.size);
-  const auto mode = render::camera_mode_from_name(options.camera);
-  if (!size || !mode) {
-    err << "adam render: bad --size or --camera\n";
+  if (!size) {
+    err << core::format_all(size.diagnostics());
     return kExitUsage;
   }
-  const auto text = core::read_text_file(options.file);
+  const auto mode = render::camera_mode_from_name(options.camera);
+  const auto text = core::read_text_file(options.file, core::kMaxScriptBytes);
   if (!text) {
     err << core::format_all(text.diagnostics());
     return kExitInvalid;
   }
-  const auto loaded = script::load(*text, options.file);
+  const auto loaded = script::load(*text, core::display_name(options.file));
   if (!loaded) {
     err << core::format_all(loaded.diagnostics());
     return kExitInvalid;
@@ -42,7 +48,7 @@ int run_render(const RenderOptions& options, std::ostream& out, std::ostream& er
     return kExitInvalid;
   }
   render::CameraDef camera;
-  camera.mode = *mode;
+  camera.mode = mode.value_or(render::CameraMode::chase);
   const auto image = media::render_still(renderer.value(), loaded->robot, camera);
   if (!image) {
     err << core::format_all(image.diagnostics());

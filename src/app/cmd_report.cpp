@@ -1,27 +1,45 @@
 // adam report RUN_DIR: the HTML report of a run (report/builder.h makes it).
 
 #include <chrono>
+#include <filesystem>
 #include <ostream>
 
 #include "app/commands.h"
+#include "app/interrupt.h"
 #include "core/numbers.h"
 #include "report/builder.h"
+#include "runs/run_lock.h"
 
 namespace adam::app {
 
-int run_report(const ReportOptions& options, std::ostream& out, std::ostream& err) {
+int write_report(const std::string& dir, std::ostream& out, std::ostream& err) {
   const auto start = std::chrono::steady_clock::now();
-  const auto made = report::make_report(options.run_dir);
+  const auto made = report::make_report(dir);
   if (!made) {
-    err << core::format_all(made.diagnostics()) << "adam: no report was written; the run folder " << options.run_dir
-        << " is as it was (try again with: adam report " << options.run_dir << ")\n";
-    return kExitInvalid;
+    err << core::format_all(made.diagnostics()) << "adam: no report was written; the run folder " << dir
+        << " is as it was (try again with: adam report " << dir << ")\n";
+    return InterruptGuard::interrupted() ? 128 + InterruptGuard::signal_number() : kExitInvalid;
   }
   err << core::format_all(made->notes);
   const double took = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   out << "report: " << made->index << " (" << core::format_fixed(made->movie_seconds, 1) << " s movie, made in "
       << core::format_fixed(took, 1) << " s)\n";
   return kExitOk;
+}
+
+int run_report(const ReportOptions& options, std::ostream& out, std::ostream& err) {
+  InterruptGuard interrupt;
+  std::error_code ec;
+  if (std::filesystem::is_directory(options.run_dir, ec)) {
+    // one process at a time in a run folder
+    auto lock = runs::RunLock::acquire(options.run_dir);
+    if (!lock) {
+      err << core::format_all(lock.diagnostics());
+      return kExitInvalid;
+    }
+    return write_report(options.run_dir, out, err);
+  }
+  return write_report(options.run_dir, out, err);  // says that it is no run folder
 }
 
 }  // namespace adam::app

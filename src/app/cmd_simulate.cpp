@@ -2,8 +2,11 @@
 
 #include "app/commands.h"
 #include "app/image_size.h"
+#include "app/interrupt.h"
+#include "app/outputs.h"
 #include "core/atomic_file.h"
 #include "core/files.h"
+#include "core/limits.h"
 #include "core/numbers.h"
 #include "media/movie.h"
 #include "media/shader_files.h"
@@ -27,49 +30,48 @@ void print_summary(const std::string& name, const sim::EpisodeResult& r, std::os
   if (r.engine_messages > 0) out << "  the physics engine warned " << r.engine_messages << " times\n";
 }
 
+// every output checked before the simulation runs
+core::Result<bool> check_simulate_outputs(const SimulateOptions& o) {
+  std::vector<Output> outputs;
+  if (!o.trajectory.empty()) outputs.push_back({"--trajectory", o.trajectory, {".csv"}});
+  if (!o.video.empty()) outputs.push_back({"--video", o.video, {".mp4", ".webm"}});
+  if (!o.frames.empty()) outputs.push_back({"--frames", o.frames, {}, true});
+  return check_outputs({o.robot, o.config, o.shaders}, outputs);
+}
+
+int fail(std::ostream& err, const core::Diagnostics& d, int code = kExitInvalid) {
+  err << core::format_all(d);
+  return code;
+}
+
 }  // namespace
 
 int run_simulate(const SimulateOptions& options, std::ostream& out, std::ostream& err) {
+  if (auto checked = check_simulate_outputs(options); !checked) return fail(err, checked.diagnostics());
   auto config = runs::load_config(options.config);
-  if (!config) {
-    err << core::format_all(config.diagnostics());
-    return kExitInvalid;
-  }
+  if (!config) return fail(err, config.diagnostics());
   sim::Settings settings = config->simulation;
   if (options.seconds) settings.seconds = *options.seconds;
-  if (const auto problems = sim::validate(settings); !problems.empty()) {
-    err << core::format_all(problems);
-    return kExitInvalid;
-  }
-  const auto text = core::read_text_file(options.robot);
-  if (!text) {
-    err << core::format_all(text.diagnostics());
-    return kExitInvalid;
-  }
-  const auto loaded = script::load(*text, options.robot, {settings.cube_size, settings.cube_mass});
-  if (!loaded) {
-    err << core::format_all(loaded.diagnostics());
-    return kExitInvalid;
-  }
+  if (const auto problems = sim::validate(settings); !problems.empty()) return fail(err, problems);
+  const auto text = core::read_text_file(options.robot, core::kMaxScriptBytes);
+  if (!text) return fail(err, text.diagnostics());
+  const auto loaded = script::load(*text, core::display_name(options.robot), {settings.cube_size, settings.cube_mass});
+  if (!loaded) return fail(err, loaded.diagnostics());
   // a movie's inputs are checked before the simulation runs
   media::MovieOptions movie;
   render::ShaderSources shaders;
   if (!options.video.empty()) {
-    const auto size = parse_image_size(options.size);
+    const auto size = parse_image_size(options.size, true);
     const auto camera = render::camera_mode_from_name(options.camera);
-    if (!size || !camera) {
-      err << "adam simulate: bad --size or --camera\n";
-      return kExitUsage;
-    }
+    if (!size) return fail(err, size.diagnostics(), kExitUsage);
     auto loaded_shaders = media::load_shaders(options.shaders);
-    if (!loaded_shaders) {
-      err << core::format_all(loaded_shaders.diagnostics());
-      return kExitInvalid;
-    }
+    if (!loaded_shaders) return fail(err, loaded_shaders.diagnostics());
     shaders = std::move(loaded_shaders).value();
-    movie = {size->width, size->height, options.fps, *camera, options.frames, {}, &shaders};
+    movie = {size->width, size->height, options.fps, camera.value_or(render::CameraMode::chase), options.frames, {},
+             &shaders};
   }
 
+  InterruptGuard interrupt;
   const sim::Recording recording{options.fps};
   sim::Trajectory trajectory;
   const bool record = !options.trajectory.empty() || !options.video.empty();
@@ -77,12 +79,14 @@ int run_simulate(const SimulateOptions& options, std::ostream& out, std::ostream
   if (options.json) out << runs::episode_json(loaded->robot.name, result, settings) << "\n";
   else print_summary(loaded->robot.name, result, out);
 
+  const auto stopped = [&] {
+    err << "adam: " << interrupt_name(InterruptGuard::signal_number()) << "; nothing more was written\n";
+    return 128 + InterruptGuard::signal_number();
+  };
+  if (InterruptGuard::interrupted()) return stopped();
   if (!options.trajectory.empty()) {
     const auto written = core::write_file_atomic(options.trajectory, runs::trajectory_csv(trajectory));
-    if (!written) {
-      err << core::format_all(written.diagnostics());
-      return kExitInvalid;
-    }
+    if (!written) return fail(err, written.diagnostics());
   }
   if (!options.video.empty()) {
     // the stills span the movie, which lasts as long as the recording
@@ -90,10 +94,11 @@ int run_simulate(const SimulateOptions& options, std::ostream& out, std::ostream
       movie.still_times = media::stills_every(options.frame_every,
                                               static_cast<double>(trajectory.frames.size()) / trajectory.fps);
     const auto made = media::write_movie(loaded->robot, trajectory, options.video, movie);
-    if (!made) {
+    if (InterruptGuard::interrupted()) {
       err << core::format_all(made.diagnostics());
-      return kExitInvalid;
+      return stopped();
     }
+    if (!made) return fail(err, made.diagnostics());
     err << core::format_all(made->notes);
     if (!options.json)
       out << "  movie " << made->path << ": " << made->frames << " frames, " << core::format_fixed(made->seconds, 2)

@@ -71,8 +71,10 @@ int run_render(const RenderOptions& options, std::ostream& out, std::ostream& er
 struct ReportOptions {
   std::string run_dir;  ///< a run folder of `adam evolve`
 };
-/// Writes RUN_DIR/report/index.html and its files; `adam evolve` calls it when a run ends.
+/// Writes RUN_DIR/report/index.html and its files, holding the run folder's lock.
 int run_report(const ReportOptions& options, std::ostream& out, std::ostream& err);
+/// The same without the lock, for `adam evolve`, which holds it, at the end of a run.
+int write_report(const std::string& dir, std::ostream& out, std::ostream& err);
 
 struct ExportOptions {
   std::string robot;

@@ -1,9 +1,11 @@
 #pragma once
-// Picture sizes as written on the command line: "640x480".
+// Picture sizes as written on the command line: "640x480", each side a whole number in
+// [core::kMinImageSide, core::kMaxImageSide]; a movie's sides are also even.
 
-#include <optional>
 #include <string>
 #include <string_view>
+
+#include "core/result.h"
 
 namespace adam::app {
 
@@ -12,8 +14,8 @@ struct ImageSize {
   int height = 480;  ///< px
 };
 
-/// "WxH" with two positive whole numbers of at most 5 digits; nullopt otherwise.
-std::optional<ImageSize> parse_image_size(std::string_view text);
+/// The size, or why `text` is not one (its message quotes `text` and the allowed sides).
+core::Result<ImageSize> parse_image_size(std::string_view text, bool even = false);
 
 std::string format_image_size(const ImageSize& size);
 

@@ -6,6 +6,8 @@
 #include <cerrno>
 #include <cstring>
 
+#include "core/interrupt.h"
+
 namespace adam::core {
 
 namespace {
@@ -25,6 +27,7 @@ std::string parent_dir(const std::string& path) {
 
 Result<bool> write_file_atomic(const std::string& path, std::string_view data) {
   const std::string tmp = path + std::string(kTempMark) + std::to_string(::getpid());
+  const TempFileMark mark(tmp);  // removed by a second Ctrl-C too
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (fd < 0) return failure("cannot write", path);
   const char* p = data.data();

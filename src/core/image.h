@@ -7,6 +7,10 @@
 
 namespace adam::core {
 
+/// The sides of every picture and movie Adam draws, px: the renderer's limits.
+inline constexpr int kMinImageSide = 16;
+inline constexpr int kMaxImageSide = 4096;
+
 struct Image {
   int width = 0;
   int height = 0;

@@ -13,7 +13,7 @@ namespace adam::evo {
 bool operator==(const GaState& a, const GaState& b) {
   return a.config == b.config && a.seed == b.seed && a.initialized == b.initialized && a.iteration == b.iteration &&
          a.next_id == b.next_id && a.evaluations == b.evaluations && a.population == b.population &&
-         a.archive == b.archive && a.log == b.log && a.bests == b.bests && a.failures == b.failures;
+         a.archive == b.archive && a.log == b.log && a.bests == b.bests && a.failures == b.failures && a.context == b.context;
 }
 
 namespace {

@@ -75,6 +75,10 @@ class Evolution {
   /// Sets the wall_seconds column of the last log row (measured by the caller).
   void set_wall_seconds(double seconds);
 
+  /// What the caller binds the run to, saved in every checkpoint (runs: its config).
+  void set_context(std::string context) { m_state.context = std::move(context); }
+  const std::string& context() const { return m_state.context; }
+
  private:
   explicit Evolution(GaState state) : m_state(std::move(state)) {}
   GaState m_state;

@@ -3,6 +3,7 @@
 // stores, field for field.
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "evo/config.h"
@@ -24,6 +25,7 @@ struct GaState {
   std::vector<LogRow> log;               ///< one row per iteration, from 0
   std::vector<NewBest> bests;            ///< every new best, in the order found
   std::vector<Failure> failures;         ///< every failed evaluation, in the order made
+  std::string context;                   ///< opaque to the GA: what the caller binds the state to
 };
 
 bool operator==(const GaState& a, const GaState& b);

@@ -6,6 +6,7 @@
 #include <filesystem>
 
 #include "core/atomic_file.h"
+#include "core/interrupt.h"
 #include "core/numbers.h"
 #include "media/scene.h"
 #include "render/renderer.h"
@@ -110,6 +111,7 @@ class StillWriter {
     if (m_kept) return;
     std::error_code ignored;
     for (const auto& s : m_stills) fs::remove(s.path, ignored);
+    if (m_made_folder) fs::remove(m_options.frames_dir, ignored);  // only if still empty
   }
   StillWriter(const StillWriter&) = delete;
   StillWriter& operator=(const StillWriter&) = delete;
@@ -117,6 +119,7 @@ class StillWriter {
   core::Result<bool> open() {
     if (m_options.frames_dir.empty() || m_options.still_times.empty()) return true;
     std::error_code ec;
+    m_made_folder = !fs::exists(m_options.frames_dir, ec);
     fs::create_directories(m_options.frames_dir, ec);
     if (ec || !fs::is_directory(m_options.frames_dir))
       return fail(m_options.frames_dir, "cannot create the stills directory: " +
@@ -151,6 +154,7 @@ class StillWriter {
   std::vector<Still> m_stills;
   std::size_t m_next = 0;
   bool m_kept = false;
+  bool m_made_folder = false;  ///< the folder is this call's own
 };
 
 }  // namespace
@@ -220,6 +224,7 @@ core::Result<Movie> write_movie(const robot::Robot& robot, const sim::Trajectory
   const int count = std::max(1, static_cast<int>(std::lround(duration * options.fps)));
   FrameDrawer drawer(*renderer, robot, trajectory, options);
   for (int k = 0; k < count; ++k) {
+    if (core::interrupted()) return fail(path, "interrupted: the unfinished movie and its stills were removed");
     const double t = start + k / options.fps;
     auto image = drawer.draw(t);
     if (!image) return image.diagnostics();

@@ -5,6 +5,7 @@
 #include <sys/stat.h>
 
 #include "core/files.h"
+#include "core/limits.h"
 
 namespace adam::media {
 
@@ -17,7 +18,7 @@ core::Result<render::ShaderSources> load_shaders(const std::string& dir) {
   render::ShaderSources sources;
   core::Diagnostics errors;
   for (const auto& name : render::required_shader_names()) {
-    auto text = core::read_text_file(dir + "/" + name);
+    auto text = core::read_text_file(dir + "/" + name, core::kMaxShaderBytes);
     if (!text) {
       for (const auto& d : text.diagnostics()) errors.push_back(d);
       continue;

@@ -35,7 +35,6 @@ namespace {
 using detail::Instance;
 
 constexpr int kRodSegments = 16;
-constexpr int kMaxSize = 4096;
 
 // [uniforms] looked up once per program; -1 (unused by that program) is ignored by GL
 struct Program {
@@ -297,9 +296,9 @@ core::Result<bool> Renderer::Impl::make_framebuffers() {
 
 core::Result<Renderer> Renderer::create(const RendererDef& def, const ShaderSources& shaders) {
   const auto in = [](int v, int lo, int hi) { return v >= lo && v <= hi; };
-  if (!in(def.width, 16, kMaxSize) || !in(def.height, 16, kMaxSize))
-    return gl_error("image size " + std::to_string(def.width) + "x" + std::to_string(def.height) +
-                    " outside [16, " + std::to_string(kMaxSize) + "] per side");
+  if (!in(def.width, core::kMinImageSide, core::kMaxImageSide) || !in(def.height, core::kMinImageSide, core::kMaxImageSide))
+    return gl_error("image size " + std::to_string(def.width) + "x" + std::to_string(def.height) + " outside [" +
+                    std::to_string(core::kMinImageSide) + ", " + std::to_string(core::kMaxImageSide) + "] per side");
   if (def.samples != 1 && def.samples != 2 && def.samples != 4 && def.samples != 8)
     return gl_error("multisampling " + std::to_string(def.samples) + " is not one of 1, 2, 4, 8");
   if (!in(def.shadow_map_size, 256, 4096))

@@ -14,8 +14,8 @@
 namespace adam::render {
 
 struct RendererDef {
-  int width = 640;              ///< px, in [16, 4096]
-  int height = 480;             ///< px, in [16, 4096]
+  int width = 640;              ///< px, in [core::kMinImageSide, core::kMaxImageSide]
+  int height = 480;             ///< px, in [core::kMinImageSide, core::kMaxImageSide]
   int samples = 4;              ///< multisampling per pixel: 1 (off), 2, 4 or 8
   int shadow_map_size = 512;    ///< texels per side, in [256, 4096]; it spans only the robot
 };

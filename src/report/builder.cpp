@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "core/interrupt.h"
 #include "core/machine.h"
 #include "core/numbers.h"
 #include "core/version.h"
@@ -242,7 +243,10 @@ core::Result<MadeReport> make_report(const std::string& dir) {
   for (Done (ReportBuilder::*step)() :
        {&ReportBuilder::best, &ReportBuilder::robots, &ReportBuilder::progress, &ReportBuilder::files,
         &ReportBuilder::page})
+  {
+    if (core::interrupted()) return core::error_at(dir, 0, 0, "interrupted: the unfinished report was removed");
     if (auto done = (builder.*step)(); !done) return done.diagnostics();
+  }
   auto index = stage->commit();
   if (!index) return index.diagnostics();
   return MadeReport{*index, builder.movie_seconds(), builder.notes()};

@@ -5,6 +5,7 @@ add_library(adam_runs STATIC
   run_files.cpp
   run_record.cpp
   run_folder.cpp
+  run_lock.cpp
   saved_robots.cpp
   baselines.cpp
   sim_evaluator.cpp

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "core/files.h"
+#include "core/limits.h"
 #include "core/numbers.h"
 
 namespace adam::runs {
@@ -176,7 +177,7 @@ core::Result<RunConfig> parse_config(std::string_view text, const std::string& f
 
 core::Result<RunConfig> load_config(const std::string& path) {
   if (path.empty()) return RunConfig{};
-  const auto text = core::read_text_file(path);
+  const auto text = core::read_text_file(path, core::kMaxConfigBytes);
   if (!text) return text.diagnostics();
   return parse_config(*text, path);
 }
@@ -202,6 +203,24 @@ std::string write_config(const RunConfig& config) {
   for (const auto& f : sim::setting_fields())
     line(f.key, toml_number(sim::get(config.simulation, f), f.integer), f.doc, f.unit);
   return out.str();
+}
+
+std::vector<std::string> config_differences(const RunConfig& before, const RunConfig& after) {
+  std::vector<std::string> out;
+  if (before.seed != after.seed)
+    out.push_back("seed " + std::to_string(before.seed) + " -> " + std::to_string(after.seed));
+  for (const auto& f : evo::config_fields()) {
+    const std::string key = f.key;
+    if (key == "workers" || key == "worker_time_limit") continue;
+    const double a = evo::get(before.evolution, f), b = evo::get(after.evolution, f);
+    if (a != b) out.push_back("evolution." + key + " " + evo::format_value(f, a) + " -> " + evo::format_value(f, b));
+  }
+  for (const auto& f : sim::setting_fields()) {
+    const double a = sim::get(before.simulation, f), b = sim::get(after.simulation, f);
+    if (a != b)
+      out.push_back(std::string("simulation.") + f.key + " " + core::format_double(a) + " -> " + core::format_double(b));
+  }
+  return out;
 }
 
 }  // namespace adam::runs

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "core/result.h"
 #include "evo/config.h"
@@ -28,5 +29,10 @@ core::Result<RunConfig> load_config(const std::string& path);
 
 /// The config as TOML with every key written out (defaults included).
 std::string write_config(const RunConfig& config);
+
+/// Every key whose value differs between `before` and `after`, as "simulation.seconds 10 ->
+/// 5", in the order of the field tables. The keys that only say how evaluation is spread
+/// (evolution.workers, evolution.worker_time_limit) are left out: they change no result.
+std::vector<std::string> config_differences(const RunConfig& before, const RunConfig& after);
 
 }  // namespace adam::runs

@@ -4,8 +4,10 @@
 
 #include "core/atomic_file.h"
 #include "core/files.h"
+#include "core/limits.h"
 #include "core/numbers.h"
 #include "runs/run_files.h"
+#include "runs/run_lock.h"
 #include "runs/saved_robots.h"
 
 namespace adam::runs {
@@ -29,6 +31,28 @@ core::Result<bool> make_folder(const std::string& dir) {
   return true;
 }
 
+// the checkpoint belongs to the config it was made with: config.toml must still say the
+// same (a checkpoint of version 2 knows only the seed and the evolution's keys)
+core::Result<bool> check_binding(const evo::Evolution& run, const RunConfig& folder, const std::string& checkpoint_path,
+                                 const std::string& config_path) {
+  RunConfig made_with = folder;
+  if (!run.context().empty()) {
+    auto bound = parse_config(run.context(), checkpoint_path + " (the config it was made with)");
+    if (!bound) return bound.diagnostics();
+    made_with = *bound;
+  } else {
+    made_with.seed = run.state().seed;
+    made_with.evolution = run.state().config;
+  }
+  const std::vector<std::string> changed = config_differences(made_with, folder);
+  if (changed.empty()) return true;
+  std::string list;
+  for (const auto& c : changed) list += (list.empty() ? "" : ", ") + c;
+  return fail(config_path, "differs from the config " + checkpoint_path + " was made with (" + list +
+                               "): a run continues only as it began; put the old values back, or start a new run "
+                               "with another --out");
+}
+
 }  // namespace
 
 void remove_stale_temp_files(const std::string& dir) {
@@ -39,22 +63,27 @@ void remove_stale_temp_files(const std::string& dir) {
   }
 }
 
-core::Result<bool> create_run_folder(const std::string& dir, const RunConfig& config) {
+core::Result<RunLock> create_run_folder(const std::string& dir, const RunConfig& config) {
   std::error_code ec;
-  if (fs::exists(dir, ec)) {
-    if (!fs::is_directory(dir, ec)) return fail(dir, "exists and is not a folder");
-    // a run killed before its config was written leaves only temp files; anything else
-    // in the folder belongs to someone and is never touched
-    bool only_temps = true;
-    for (const auto& e : fs::directory_iterator(dir, ec)) only_temps = only_temps && is_stale_temp(e);
-    if (!only_temps)
-      return fail(dir, "is not empty: continue that run with 'adam evolve --resume " + dir +
-                           "', or choose another folder with --out");
-    remove_stale_temp_files(dir);
-  }
+  if (fs::exists(dir, ec) && !fs::is_directory(dir, ec)) return fail(dir, "exists and is not a folder");
   fs::create_directories(dir, ec);
   if (ec) return fail(dir, "cannot create the run folder: " + ec.message());
-  return core::write_file_atomic(in(dir, kConfigFile), write_config(config));
+  auto lock = RunLock::acquire(dir);
+  if (!lock) return lock.diagnostics();
+  // a run killed before its config was written leaves only temp files (and its lock);
+  // anything else in the folder belongs to someone and is never touched
+  bool only_ours = true;
+  for (const auto& e : fs::directory_iterator(dir, ec))
+    only_ours = only_ours && (is_stale_temp(e) || e.path().filename() == kLockFile);
+  if (!only_ours) {
+    if (fs::exists(in(dir, kConfigFile), ec))
+      return fail(dir, "holds a run already: continue it with 'adam evolve --resume " + dir +
+                           "', or choose another folder with --out");
+    return fail(dir, "is not empty and holds no run: choose another folder with --out");
+  }
+  remove_stale_temp_files(dir);
+  if (auto w = core::write_file_atomic(in(dir, kConfigFile), write_config(config)); !w) return w.diagnostics();
+  return lock;
 }
 
 std::string log_csv(const std::vector<evo::LogRow>& log) {
@@ -121,7 +150,7 @@ core::Result<RunFolder> read_run_folder(const std::string& dir, Need need) {
 
   RunFolder f;
   f.dir = dir;
-  auto config_text = core::read_text_file(config_path);
+  auto config_text = core::read_text_file(config_path, core::kMaxConfigBytes);
   if (!config_text) return config_text.diagnostics();
   f.config_text = std::move(config_text).value();
   auto config = parse_config(f.config_text, config_path);
@@ -130,17 +159,18 @@ core::Result<RunFolder> read_run_folder(const std::string& dir, Need need) {
   // a run stopped before its first checkpoint has neither file yet: it starts over
   if (!fs::exists(checkpoint_path, ec) || !fs::exists(record_path, ec)) return f;
 
-  auto record_text = core::read_text_file(record_path);
+  auto record_text = core::read_text_file(record_path, core::kMaxRecordBytes);
   if (!record_text) return record_text.diagnostics();
   f.record_text = std::move(record_text).value();
   auto record = parse_run_json(f.record_text, record_path);
   if (!record) return record.diagnostics();
   f.record = std::move(record).value();
-  auto bytes = core::read_text_file(checkpoint_path);
+  auto bytes = core::read_text_file(checkpoint_path, core::kMaxCheckpointBytes);
   if (!bytes) return bytes.diagnostics();
   auto run = evo::Evolution::restore(*bytes, checkpoint_path);
   if (!run) return run.diagnostics();
   if (need == Need::population && !run->initialized()) return fail(checkpoint_path, "holds no evaluated population yet");
+  if (auto bound = check_binding(*run, f.config, checkpoint_path, config_path); !bound) return bound.diagnostics();
   f.run.emplace(std::move(run).value());
   return f;
 }

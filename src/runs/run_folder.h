@@ -11,6 +11,7 @@
 #include "core/result.h"
 #include "evo/evolution.h"
 #include "runs/config.h"
+#include "runs/run_lock.h"
 #include "runs/run_record.h"
 
 namespace adam::runs {
@@ -19,10 +20,10 @@ namespace adam::runs {
 /// left in `dir`, best/ and hall_of_fame/.
 void remove_stale_temp_files(const std::string& dir);
 
-/// Makes `dir` (and its parents) for a new run and writes its config.toml; refuses a
-/// folder that holds anything but such temp files. The config is the first file a run
-/// writes, so a folder without one holds no run.
-core::Result<bool> create_run_folder(const std::string& dir, const RunConfig& config);
+/// Makes `dir` (and its parents) for a new run, locks it and writes its config.toml;
+/// refuses a folder that holds anything but such temp files. The config is the first file
+/// a run writes, so a folder without one holds no run. The lock is the caller's to hold.
+core::Result<RunLock> create_run_folder(const std::string& dir, const RunConfig& config);
 
 /// log.csv: the header and one row per iteration; fitness columns exact.
 std::string log_csv(const std::vector<evo::LogRow>& log);
@@ -51,7 +52,8 @@ enum class Need {
   population,  ///< all three, and an evaluated population (reporting)
 };
 
-/// Reads `dir`; a diagnostic names the file that is missing or broken.
+/// Reads `dir`; a diagnostic names the file that is missing or broken, or the keys in which
+/// config.toml differs from the config the checkpoint was made with.
 core::Result<RunFolder> read_run_folder(const std::string& dir, Need need);
 
 }  // namespace adam::runs

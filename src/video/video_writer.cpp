@@ -9,11 +9,14 @@
 #include <condition_variable>
 #include <deque>
 #include <mutex>
+#include <optional>
 #include <thread>
 #include <cstdio>
 #include <cstring>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
+
+#include "core/interrupt.h"
 
 namespace adam::video {
 
@@ -58,8 +61,10 @@ Codec vp9() { return {"VP9", "VP90", ".webm"}; }
 core::Result<bool> check_video_def(const VideoDef& def, const std::string& path) {
   const auto bad = [&](const std::string& why) { return core::error_at(path, 0, 0, why); };
   const std::string size = std::to_string(def.width) + "x" + std::to_string(def.height);
-  if (def.width < 16 || def.height < 16 || def.width > 8192 || def.height > 8192)
-    return bad("video size " + size + " outside [16, 8192] per side");
+  const auto in = [](int v) { return v >= core::kMinImageSide && v <= core::kMaxImageSide; };
+  if (!in(def.width) || !in(def.height))
+    return bad("video size " + size + " outside [" + std::to_string(core::kMinImageSide) + ", " +
+               std::to_string(core::kMaxImageSide) + "] per side");
   if (def.width % 2 != 0 || def.height % 2 != 0)
     return bad("video size " + size + " has an odd side; width and height must be even (H.264 and VP9 need it)");
   if (!(def.fps > 0.0 && def.fps <= 240.0)) return bad("frame rate " + std::to_string(def.fps) + " outside (0, 240]");
@@ -74,6 +79,7 @@ struct VideoWriter::Impl {
   Codec codec;
   std::string path;
   std::string temp;
+  std::optional<core::TempFileMark> temp_mark;  // so that a second Ctrl-C removes it too
   cv::VideoWriter writer;  // touched only by the encoding thread once it runs
   int frames = 0;
   bool finished = false;
@@ -164,6 +170,7 @@ core::Result<VideoWriter> VideoWriter::open(const std::string& path, const Video
       impl->codec = codec;
       impl->path = target;
       impl->temp = temp;
+      impl->temp_mark.emplace(temp);
       break;
     }
     ::unlink(temp.c_str());

@@ -26,8 +26,8 @@ Codec h264();  ///< avc1 in .mp4 (not mp4v: browsers do not play MPEG-4 Part 2)
 Codec vp9();   ///< VP90 in .webm
 
 struct VideoDef {
-  int width = 640;     ///< px, even, in [16, 8192]
-  int height = 480;    ///< px, even, in [16, 8192]
+  int width = 640;     ///< px, even, in [core::kMinImageSide, core::kMaxImageSide]
+  int height = 480;    ///< px, even, in [core::kMinImageSide, core::kMaxImageSide]
   double fps = 30.0;   ///< frames per second, in (0, 240]
   /// Tried in order, except that one whose extension the target has goes first.
   std::vector<Codec> codecs = {h264(), vp9()};

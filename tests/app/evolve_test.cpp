@@ -86,7 +86,7 @@ TEST_F(Evolve, RefusesToOverwriteARun) {
   const std::string before = read_file(dir + "/log.csv");
   const int code = run_adam({"evolve", config(), "--out", dir, "--quiet", "--no-report"}, tmp / "again.log");
   EXPECT_EQ(code, 1);
-  EXPECT_NE(read_file(tmp / "again.log").find("is not empty: continue that run with 'adam evolve --resume"),
+  EXPECT_NE(read_file(tmp / "again.log").find("holds a run already: continue it with 'adam evolve --resume"),
             std::string::npos)
       << read_file(tmp / "again.log");
   EXPECT_EQ(read_file(dir + "/log.csv"), before);

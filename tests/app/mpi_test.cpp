@@ -3,6 +3,10 @@
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
+#include <signal.h>
+
+#include <chrono>
+#include <thread>
 
 #include "evo/evolution.h"
 #include "support/run_folder.h"
@@ -106,6 +110,32 @@ TEST_F(Mpi, ARankThatHangsStopsTheRunInsteadOfWaitingForever) {
   const auto saved = evo::Evolution::restore(read_file(dir + "/checkpoint.bin"));
   ASSERT_TRUE(saved.ok()) << core::format_all(saved.diagnostics());
   EXPECT_GE(saved->iteration(), 2) << log;
+}
+
+TEST_F(Mpi, SigtermFromTheLauncherSaysHowToResume) {
+  // what Slurm sends: mpirun passes it on to the ranks, and may kill them soon after
+  std::string cfg = kTinyConfig;
+  cfg.replace(cfg.find("iterations = 6"), 14, "iterations = 100000");
+  write_file(tmp / "long.toml", cfg);
+  const std::string dir = tmp / "term";
+  std::string line = "exec env";
+  for (const auto& e : kMpiEnv) line += " " + e;
+  line += " mpirun --oversubscribe -np 3 " + std::string(ADAM_BINARY) + " evolve " + (tmp / "long.toml") + " --out " +
+          dir + " --quiet --no-report --workers 4 >" + (tmp / "term.log") + " 2>&1";
+  const pid_t pid = fork();
+  if (pid == 0) {
+    execl("/bin/sh", "sh", "-c", line.c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  for (int i = 0; i < 6000 && !std::filesystem::exists(dir + "/checkpoint.bin"); ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  ASSERT_TRUE(std::filesystem::exists(dir + "/checkpoint.bin")) << read_file(tmp / "term.log");
+  kill(pid, SIGTERM);
+  EXPECT_NE(wait_adam(pid), 0);
+  const std::string log = read_file(tmp / "term.log");
+  EXPECT_NE(log.find("Resume with:\n  adam evolve --resume " + dir), std::string::npos) << log;
+  EXPECT_NE(log.find("--workers has no effect under MPI with 3 ranks"), std::string::npos) << log;
+  EXPECT_TRUE(evo::Evolution::restore(read_file(dir + "/checkpoint.bin")).ok());
 }
 
 }  // namespace

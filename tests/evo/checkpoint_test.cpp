@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "core/bytes.h"
 #include "evo/evolution.h"
 #include "evo_test_util.h"
 #include "robot/codec.h"
@@ -101,8 +102,35 @@ TEST(Checkpoint, OtherFilesAndVersionsAreRefusedByName) {
   ASSERT_FALSE(refused.ok());
   EXPECT_EQ(refused.diagnostics()[0].message, "cannot resume from this checkpoint: version " +
                                                   std::to_string(kCheckpointVersion + 1) +
-                                                  " is not supported (this build reads version " +
+                                                  " is not supported (this build reads versions " +
+                                                  std::to_string(kCheckpointVersionWithoutContext) + " and " +
                                                   std::to_string(kCheckpointVersion) + ")");
+}
+
+TEST(Checkpoint, TheContextTravelsAndAVersion2CheckpointStillReads) {
+  FunctionEvaluator eval(analytic_fitness);
+  Evolution run = started(small_config(4, 2), 52, eval, 1);
+  run.set_context("seed = 52\n");
+  const auto back = Evolution::restore(run.checkpoint());
+  ASSERT_TRUE(back.ok()) << core::format_all(back.diagnostics());
+  EXPECT_EQ(back->context(), "seed = 52\n");
+  EXPECT_EQ(back->checkpoint(), run.checkpoint());
+
+  // the same state as version 2 wrote it: no context after the failures
+  GaState old = back->state();
+  old.context.clear();
+  std::string v2 = encode_checkpoint(old);
+  v2 = v2.substr(0, v2.size() - 12);  // drops the empty context (4 bytes) and the checksum (8)
+  v2[8] = static_cast<char>(kCheckpointVersionWithoutContext);
+  core::ByteWriter size;
+  size.u64(v2.size() - 20);  // the payload after magic, version and size
+  v2.replace(12, 8, size.bytes());
+  core::ByteWriter sum;
+  sum.u64(core::fnv1a64(v2));
+  const auto read = decode_checkpoint(v2 + sum.bytes());
+  ASSERT_TRUE(read.ok()) << core::format_all(read.diagnostics());
+  EXPECT_TRUE(read->context.empty());
+  EXPECT_EQ(read->population, old.population);
 }
 
 TEST(Checkpoint, AConsistentlyForgedStateIsStillChecked) {

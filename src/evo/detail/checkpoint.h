@@ -3,7 +3,8 @@
 //   "ADAMEVO\n"   8 bytes, the magic
 //   version       u32, kCheckpointVersion
 //   size          u64, bytes of the payload
-//   payload       config, counters, population, archive, log, new bests, failures
+//   payload       config, counters, population, archive, log, new bests, failures, context
+//                 (version 2 had no context; it is read as empty)
 //   checksum      u64, FNV-1a of everything before it
 // Doubles are stored as bit patterns, so a restored run continues bit for bit. Anything
 // that does not check out (magic, version, size, checksum, then the contents) is refused
@@ -18,7 +19,8 @@
 
 namespace adam::evo {
 
-inline constexpr std::uint32_t kCheckpointVersion = 2;
+inline constexpr std::uint32_t kCheckpointVersion = 3;
+inline constexpr std::uint32_t kCheckpointVersionWithoutContext = 2;
 
 std::string encode_checkpoint(const GaState& state);
 
