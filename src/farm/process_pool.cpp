@@ -163,10 +163,11 @@ void ProcessPool::start(Worker& worker) {
     ::prctl(PR_SET_PDEATHSIG, SIGKILL);
     if (::getppid() != master) ::_exit(0);  // the caller died before prctl took effect
     ::signal(SIGINT, SIG_IGN);
-    // other workers' pipes must close when the caller closes them, so hold no copies
-    for (const auto& w : m_workers)
-      if (w.fd >= 0) ::close(w.fd);
-    ::close(fds[0]);
+    // a worker holds no copy of the caller's files: other workers' pipes must close when
+    // the caller closes them, and a run folder's lock must end with the caller
+    const auto own = static_cast<unsigned>(fds[1]);
+    if (own > 3) ::close_range(3, own - 1, 0);
+    ::close_range(own + 1, ~0U, 0);
     serve(fds[1], m_fn);
   }
   ::close(fds[1]);

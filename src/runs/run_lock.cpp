@@ -1,6 +1,7 @@
 #include "runs/run_lock.h"
 
 #include <fcntl.h>
+#include <sys/file.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -10,31 +11,34 @@ namespace adam::runs {
 
 core::Result<RunLock> RunLock::acquire(const std::string& dir) {
   const std::string path = dir + "/" + kLockFile;
-  const int fd = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
-  if (fd < 0) return core::error_at(dir, 0, 0, std::string("cannot lock the run folder: ") + std::strerror(errno));
-  // a POSIX record lock: unlike flock's, it is not inherited by the worker processes a
-  // run forks, so it ends with the process that took it
-  struct flock whole {};
-  whole.l_type = F_WRLCK;
-  whole.l_whence = SEEK_SET;
-  if (::fcntl(fd, F_SETLK, &whole) != 0) {
+  const auto failed = [&](int error) {
+    return core::error_at(dir, 0, 0, std::string("cannot lock the run folder: ") + std::strerror(error));
+  };
+  // read-only: a file open for writing would keep its file system from being remounted
+  // read-only, and an evolution must meet a read-only disk like any other writer
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CREAT | O_CLOEXEC, 0644);
+  if (fd < 0) return failed(errno);
+  if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
     const int error = errno;
-    struct flock holder {};
-    holder.l_type = F_WRLCK;
-    holder.l_whence = SEEK_SET;
-    const bool known = ::fcntl(fd, F_GETLK, &holder) == 0 && holder.l_type != F_UNLCK;
+    char pid[32] = "";
+    const ssize_t n = ::pread(fd, pid, sizeof pid - 1, 0);
     ::close(fd);
-    if (error != EACCES && error != EAGAIN)
-      return core::error_at(dir, 0, 0, std::string("cannot lock the run folder: ") + std::strerror(error));
+    if (error != EWOULDBLOCK) return failed(error);
+    std::string holder = n > 0 ? std::string(pid, static_cast<std::size_t>(n)) : "";
+    while (!holder.empty() && (holder.back() == '\n' || holder.back() == ' ')) holder.pop_back();
     return core::error_at(dir, 0, 0,
-                          "is in use by another adam process" +
-                              (known ? " (pid " + std::to_string(holder.l_pid) + ")" : std::string()) +
+                          "is in use by another adam process" + (holder.empty() ? "" : " (pid " + holder + ")") +
                               "; wait for it to end, or stop it, then try again");
   }
+  // the holder's pid, for the message another process gives
   const std::string me = std::to_string(::getpid()) + "\n";
-  if (::ftruncate(fd, 0) != 0 || ::pwrite(fd, me.data(), me.size(), 0) != static_cast<ssize_t>(me.size())) {
+  const int out = ::open(path.c_str(), O_WRONLY | O_TRUNC | O_CLOEXEC);
+  const bool written = out >= 0 && ::write(out, me.data(), me.size()) == static_cast<ssize_t>(me.size());
+  if (out >= 0) ::close(out);
+  if (!written) {
+    const int error = errno;
     ::close(fd);
-    return core::error_at(dir, 0, 0, std::string("cannot lock the run folder: ") + std::strerror(errno));
+    return failed(error);
   }
   return RunLock(fd, path);
 }

@@ -1,8 +1,8 @@
 #pragma once
 // One process at a time in a run folder: `adam evolve` (new or resumed) and `adam report`
-// hold a lock on RUN/.lock while they work (fcntl(2), which also tells another process the
-// holder's pid). The kernel releases it when the process ends, however it ends, so a lock
-// file left by a killed run is taken over at once.
+// hold RUN/.lock with flock(2) while they work, and the file names the holder's pid. The
+// kernel releases the lock when the process ends, however it ends, so a lock file left by
+// a killed run is taken over at once. (Worker processes close their copy of it.)
 
 #include <string>
 

@@ -89,8 +89,7 @@ TEST_F(RenderCommand, AnUnwritableOutputIsInvalidAndLeavesNothing) {
   const std::string png = dir + "/no/such/dir/q.png";
   const testing::CliRun r = adam({"render", kQuadruped, "--png", png, "--size", "64x48"});
   EXPECT_EQ(r.code, 1);
-  EXPECT_NE(r.err.find(png + ": error: cannot write the picture"), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("No such file or directory"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find(png + ": error: --png: no such folder " + dir + "/no/such/dir"), std::string::npos) << r.err;
   EXPECT_EQ(entries(), 0);
 }
 
@@ -131,10 +130,10 @@ TEST_F(RenderCommand, AnInvalidRobotIsInvalidInput) {
   EXPECT_EQ(adam({"render", dir + "/none.adam", "--png", dir + "/q.png"}).code, 1);
 }
 
-TEST_F(RenderCommand, ASizeTheRendererCannotMakeIsInvalid) {
+TEST_F(RenderCommand, ASizeTheRendererCannotMakeIsBadUsage) {
   const testing::CliRun r = adam({"render", kQuadruped, "--png", dir + "/q.png", "--size", "8x8"});
-  EXPECT_EQ(r.code, 1);
-  EXPECT_NE(r.err.find("image size 8x8 outside [16, 4096]"), std::string::npos) << r.err;
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("size '8x8': each side must be in [16, 4096] pixels"), std::string::npos) << r.err;
 }
 
 TEST_F(RenderCommand, BadUsageExitsTwo) {
@@ -142,7 +141,8 @@ TEST_F(RenderCommand, BadUsageExitsTwo) {
   EXPECT_EQ(adam({"render", "--png", dir + "/q.png"}).code, 2);
   const testing::CliRun size = adam({"render", kQuadruped, "--png", dir + "/q.png", "--size", "640by480"});
   EXPECT_EQ(size.code, 2);
-  EXPECT_NE(size.err.find("expected WxH such as 640x480, got '640by480'"), std::string::npos) << size.err;
+  EXPECT_NE(size.err.find("size '640by480': expected WxH, two whole numbers such as 640x480"), std::string::npos)
+      << size.err;
   const testing::CliRun camera = adam({"render", kQuadruped, "--png", dir + "/q.png", "--camera", "side"});
   EXPECT_EQ(camera.code, 2);
   EXPECT_NE(camera.err.find("expected chase, top or fixed"), std::string::npos) << camera.err;

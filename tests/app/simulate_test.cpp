@@ -170,7 +170,7 @@ TEST_F(Simulate, BadMovieRequestsFailBeforeAnythingIsWritten) {
   o.video = dir + "/odd.mp4";
   o.size = "321x240";
   Ran r = simulate(o);
-  EXPECT_EQ(r.code, 1);
+  EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("even"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(o.video));
   o.size = "320x240";

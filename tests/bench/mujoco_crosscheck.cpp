@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "core/files.h"
+#include "core/limits.h"
 #include "core/numbers.h"
 #include "interop/formats.h"
 #include "interop/servo.h"
@@ -138,7 +139,7 @@ int main(int argc, char** argv) {
   std::printf("|---|---|---|---|---|---|---|\n");
   int failures = 0;
   for (const auto& file : robots) {
-    const auto text = core::read_text_file(file);
+    const auto text = core::read_text_file(file, core::kMaxScriptBytes);
     auto loaded = text ? script::load(*text, file, {settings.cube_size, settings.cube_mass})
                        : core::Result<script::Loaded>(text.diagnostics());
     if (!loaded) {

@@ -50,8 +50,13 @@ std::string check_checkpoint_bytes(const std::string& bytes) {
       return "a refusal without its message";
     return {};
   }
+  // the current version round-trips byte for byte; an older one is written anew, and that
+  // must read back as the same state
   const std::string again = evo::encode_checkpoint(*state);
-  if (again != bytes) return "a decoded checkpoint encodes to other bytes";
+  const bool current = bytes.size() > 8 && static_cast<unsigned char>(bytes[8]) == evo::kCheckpointVersion;
+  if (current && again != bytes) return "a decoded checkpoint encodes to other bytes";
+  const auto reread = evo::decode_checkpoint(again, "again.bin");
+  if (!reread || !(*reread == *state)) return "a decoded checkpoint, encoded again, reads as another state";
   return {};
 }
 }  // namespace
