@@ -1,5 +1,7 @@
 #include "evo/detail/checkpoint.h"
 
+#include <optional>
+
 #include "core/bytes.h"
 #include "robot/codec.h"
 
@@ -182,11 +184,11 @@ void write_list(core::ByteWriter& out, const std::vector<T>& items, Write write)
   for (const auto& item : items) write(out, item);
 }
 
-// what the bytes cannot show: counts and ids that belong together
-std::string inconsistency(const GaState& s) {
+// what the bytes cannot show: counts and ids that belong together; why they do not, if so
+std::optional<std::string> inconsistency(const GaState& s) {
   if (!s.initialized) {
     if (s.iteration != 0 || !s.population.empty() || !s.log.empty()) return "an uninitialized run holds data";
-    return "";
+    return std::nullopt;
   }
   if (static_cast<int>(s.population.size()) != s.config.population)
     return "the population has " + std::to_string(s.population.size()) + " members, the config says " +
@@ -200,7 +202,7 @@ std::string inconsistency(const GaState& s) {
     if (ind.id >= s.next_id) return "member " + std::to_string(ind.id) + " is not born yet";
     if (ind.robot.modules.empty()) return "member " + std::to_string(ind.id) + " has no modules";
   }
-  return "";
+  return std::nullopt;
 }
 
 }  // namespace
@@ -272,7 +274,7 @@ core::Result<GaState> decode_checkpoint(std::string_view bytes, const std::strin
   if (!in.ok() || !in.at_end()) return refuse("its contents are malformed");
   const core::Diagnostics config_problems = validate(s.config);
   if (!config_problems.empty()) return refuse("its config is invalid: " + config_problems.front().message);
-  if (const std::string why = inconsistency(s); !why.empty()) return refuse("it is inconsistent: " + why);
+  if (const auto why = inconsistency(s)) return refuse("it is inconsistent: " + *why);
   return s;
 }
 
