@@ -1,5 +1,7 @@
 add_library(adam_script STATIC
   detail/lexer.cpp
+  detail/utf8.cpp
+  ast.cpp
   parser.cpp
   build.cpp
   printer.cpp

@@ -40,6 +40,14 @@ struct Node {
   // use
   std::string part;
   Loc part_loc;
+
+  Node() = default;
+  Node(const Node&) = default;
+  Node(Node&&) noexcept = default;
+  Node& operator=(const Node&) = default;
+  Node& operator=(Node&&) noexcept = default;
+  /// Frees the tree below without one call per level: a robot of any depth has a document.
+  ~Node();
 };
 
 /// `Pp -> Pc [orient k] : node`

@@ -1,6 +1,9 @@
 #include "script/build.h"
 
+#include <algorithm>
 #include <map>
+
+#include "script/limits.h"
 
 namespace adam::script {
 
@@ -26,21 +29,30 @@ class Builder {
     for (const auto& p : m_doc.parts) check_names(p.root, "part '" + p.name + "'");
     check_names(m_doc.body, "the body");
     check_uses();
-    if (!m_diags.empty()) return m_diags;
+    if (!m_diags.empty()) return capped();
 
     m_out.robot.name = m_doc.name;
-    expand(m_doc.body, "", -1, nullptr, {}, true);
-    if (!m_diags.empty()) return m_diags;
+    expand();
+    if (!m_diags.empty()) return capped();
     apply_control();
-    if (!m_diags.empty()) return m_diags;
+    if (!m_diags.empty()) return capped();
     validate();
-    if (!m_diags.empty()) return m_diags;
+    if (!m_diags.empty()) return capped();
     return std::move(m_out);
   }
 
  private:
   void error(Loc where, std::string message) {
     m_diags.push_back(core::error_at(m_file, where.line, where.column, std::move(message)));
+  }
+
+  // the first kMaxErrors, and a last line where the next one was
+  core::Diagnostics capped() {
+    if (m_diags.size() <= static_cast<std::size_t>(kMaxErrors)) return std::move(m_diags);
+    core::Diagnostic& next = m_diags[static_cast<std::size_t>(kMaxErrors)];
+    next.message = "too many errors (" + std::to_string(kMaxErrors) + "), stopping";
+    m_diags.resize(static_cast<std::size_t>(kMaxErrors) + 1);
+    return std::move(m_diags);
   }
 
   // [parts]
@@ -60,76 +72,126 @@ class Builder {
     });
   }
 
+  // preorder, in the order written, with a stack of its own: documents of any depth
   template <class F>
-  static void walk_block(const Node& n, const F& visit) {
-    visit(n);
-    for (const auto& a : n.children) walk_block(a.node, visit);
+  static void walk_block(const Node& root, const F& visit) {
+    std::vector<const Node*> pending{&root};
+    while (!pending.empty()) {
+      const Node& n = *pending.back();
+      pending.pop_back();
+      visit(n);
+      for (auto it = n.children.rbegin(); it != n.children.rend(); ++it) pending.push_back(&it->node);
+    }
   }
 
-  // unknown parts, and parts that use themselves through any chain
+  // unknown parts, parts that use themselves through any chain, and chains of parts
+  // nested deeper than kMaxNesting; depth first from each part in the order declared
   void check_uses() {
     walk_block(m_doc.body, [&](const Node& n) {
       if (n.is_use && !m_parts.count(n.part)) error(n.part_loc, "unknown part '" + n.part + "'");
     });
+    struct Visit {
+      const Part* part;
+      const Node* via;  ///< the use that led here, null for where the search started
+      std::vector<const Node*> uses;
+      std::size_t next = 0;
+      int height = 1;   ///< parts on the longest chain from this one, itself included
+    };
     std::map<std::string, int> state;  // 0 unvisited, 1 on the current chain, 2 done
-    std::vector<std::string> chain;
-    for (const auto& p : m_doc.parts) visit_part(p, state, chain);
-  }
-
-  void visit_part(const Part& p, std::map<std::string, int>& state, std::vector<std::string>& chain) {
-    if (state[p.name] != 0) return;
-    state[p.name] = 1;
-    chain.push_back(p.name);
-    walk_block(p.root, [&](const Node& n) {
-      if (!n.is_use) return;
-      const auto it = m_parts.find(n.part);
-      if (it == m_parts.end()) {
-        error(n.part_loc, "unknown part '" + n.part + "'");
-      } else if (state[n.part] == 1) {
-        std::string cycle;
-        bool on = false;
-        for (const auto& c : chain) {
-          if (c == n.part) on = true;
-          if (on) cycle += c + " -> ";
+    std::map<std::string, int> height;
+    bool too_deep = false;
+    const auto taller = [&](Visit& v, int below, const Node& use) {
+      v.height = std::max(v.height, below + 1);
+      if (v.height <= kMaxNesting || too_deep) return;
+      too_deep = true;
+      error(use.part_loc, "parts nested " + std::to_string(v.height) + " deep through this use of part '" + use.part +
+                              "', more than the limit of " + std::to_string(kMaxNesting));
+    };
+    std::vector<Visit> chain;
+    const auto enter = [&](const Part& p, const Node* via) {
+      state[p.name] = 1;
+      Visit v{&p, via, {}, 0, 1};
+      walk_block(p.root, [&](const Node& n) {
+        if (n.is_use) v.uses.push_back(&n);
+      });
+      chain.push_back(std::move(v));
+    };
+    for (const auto& p : m_doc.parts) {
+      if (state[p.name] != 0) continue;
+      enter(p, nullptr);
+      while (!chain.empty()) {
+        Visit& v = chain.back();
+        if (v.next == v.uses.size()) {
+          state[v.part->name] = 2;
+          height[v.part->name] = v.height;
+          const Visit done = std::move(v);
+          chain.pop_back();
+          if (!chain.empty()) taller(chain.back(), done.height, *done.via);
+          continue;
         }
-        error(n.part_loc, "part '" + n.part + "' uses itself (" + cycle + n.part + ")");
-      } else {
-        visit_part(*it->second, state, chain);
+        const Node& n = *v.uses[v.next++];
+        const auto it = m_parts.find(n.part);
+        if (it == m_parts.end()) {
+          error(n.part_loc, "unknown part '" + n.part + "'");
+        } else if (state[n.part] == 1) {
+          std::string cycle;
+          bool on = false;
+          for (const auto& c : chain) {
+            if (c.part->name == n.part) on = true;
+            if (on) cycle += c.part->name + " -> ";
+          }
+          error(n.part_loc, "part '" + n.part + "' uses itself (" + cycle + n.part + ")");
+        } else if (state[n.part] == 2) {
+          taller(v, height[n.part], n);
+        } else {
+          enter(*it->second, &n);
+        }
       }
-    });
-    chain.pop_back();
-    state[p.name] = 2;
+    }
   }
 
-  // [expansion] preorder, in the order written
-  void expand(const Node& n, const std::string& prefix, int parent, const Attach* via, Loc site, bool in_body) {
-    if (m_too_many) return;
-    if (in_body) site = n.name_loc;  // a body line: the module itself, or the outermost use
-    if (n.is_use) {
-      expand(m_parts.at(n.part)->root, prefix + n.name + ".", parent, via, site, false);
-      return;
+  // [expansion] preorder, in the order written, parts expanded at every use
+  void expand() {
+    struct Pending {
+      const Node* node;
+      std::string prefix;  ///< the path of the part instances around it, "front_left."
+      int parent;
+      const Attach* via;   ///< its attachment line, null for the root
+      Loc site;            ///< the body line that put it there
+      bool in_body;
+    };
+    std::vector<Pending> pending{{&m_doc.body, "", -1, nullptr, {}, true}};
+    while (!pending.empty()) {
+      Pending p = std::move(pending.back());
+      pending.pop_back();
+      const Node& n = *p.node;
+      if (p.in_body) p.site = n.name_loc;  // a body line: the module itself, or the outermost use
+      if (n.is_use) {
+        pending.push_back({&m_parts.at(n.part)->root, p.prefix + n.name + ".", p.parent, p.via, p.site, false});
+        continue;
+      }
+      if (static_cast<int>(m_out.robot.modules.size()) >= m_limits.max_modules) {
+        error(m_doc.body_loc, "the robot has more than " + std::to_string(m_limits.max_modules) + " modules");
+        return;
+      }
+      robot::Module m;
+      m.kind = n.kind;
+      m.angle = n.angle;
+      m.parent = p.parent;
+      Source src{n.name_loc, n.name_loc, p.site};
+      if (p.via) {
+        m.parent_face = p.via->parent_face;
+        m.child_face = p.via->child_face;
+        m.orient = p.via->orient;
+        src.attach = p.via->parent_face_loc;
+      }
+      const int self = static_cast<int>(m_out.robot.modules.size());
+      m_out.robot.modules.push_back(m);
+      m_out.paths.push_back(p.prefix + n.name);
+      m_sources.push_back(src);
+      for (auto it = n.children.rbegin(); it != n.children.rend(); ++it)
+        pending.push_back({&it->node, p.prefix, self, &*it, p.site, p.in_body});
     }
-    if (static_cast<int>(m_out.robot.modules.size()) >= m_limits.max_modules) {
-      error(m_doc.body_loc, "the robot has more than " + std::to_string(m_limits.max_modules) + " modules");
-      m_too_many = true;
-      return;
-    }
-    robot::Module m;
-    m.kind = n.kind;
-    m.angle = n.angle;
-    m.parent = parent;
-    Source src{n.name_loc, n.name_loc, site};
-    if (via) {
-      m.parent_face = via->parent_face;
-      m.child_face = via->child_face;
-      m.orient = via->orient;
-      src.attach = via->parent_face_loc;
-    }
-    const int self = static_cast<int>(m_out.robot.modules.size());
-    m_out.robot.modules.push_back(m);
-    m_out.paths.push_back(prefix + n.name);
-    m_sources.push_back(src);
-    for (const auto& a : n.children) expand(a.node, prefix, self, &a, site, in_body);
   }
 
   // [control] defaults first, then each setting in order; later fields override
@@ -193,7 +255,6 @@ class Builder {
   core::Diagnostics m_diags;
   Built m_out;
   std::vector<Source> m_sources;
-  bool m_too_many = false;
 };
 
 }  // namespace

@@ -13,6 +13,16 @@ namespace {
 
 struct SyntaxError {};     // unwinds to the nearest recovery point
 struct TooManyErrors {};   // unwinds to the top
+struct TooDeep {};         // unwinds to the top; its error is already reported
+
+// one more module encloses what is read while it lives
+struct Deeper {
+  int& depth;
+  explicit Deeper(int& d) : depth(++d) {}
+  ~Deeper() { --depth; }
+  Deeper(const Deeper&) = delete;
+  Deeper& operator=(const Deeper&) = delete;
+};
 
 bool is_top_keyword(Tok k) { return k == Tok::kw_part || k == Tok::kw_body || k == Tok::kw_control; }
 bool is_field(Tok k) { return k == Tok::kw_amplitude || k == Tok::kw_frequency || k == Tok::kw_phase; }
@@ -28,8 +38,12 @@ class Parser {
 
   core::Result<Document> run() {
     try {
-      if (m_errors >= kMaxErrors) throw TooManyErrors{};
+      if (m_errors >= kMaxErrors) {
+        m_pos = m_tokens.size() - 1;  // where the lexer stopped
+        throw TooManyErrors{};
+      }
       file();
+    } catch (const TooDeep&) {
     } catch (const TooManyErrors&) {
       m_diags.push_back(core::error_at(m_file, peek().line, peek().column,
                                        "too many errors (" + std::to_string(kMaxErrors) + "), stopping"));
@@ -59,8 +73,9 @@ class Parser {
     if (++m_errors >= kMaxErrors) throw TooManyErrors{};
   }
   [[noreturn]] void fail(const std::string& expected) {
-    // one syntax error per token: the recovery that follows may meet it again
-    if (m_pos != m_last_error_pos) {
+    // one syntax error per token: the recovery that follows may meet it again, and the
+    // lexer has already reported a malformed one
+    if (m_pos != m_last_error_pos && !peek().malformed) {
       m_last_error_pos = m_pos;
       report(peek(), "expected " + expected + ", found " + detail::describe(peek()));
     }
@@ -184,6 +199,11 @@ class Parser {
   }
 
   Node node(const char* where) {
+    if (m_depth == kMaxNesting && (at(Tok::kw_module) || at(Tok::kw_use))) {
+      report(peek(), "nested " + std::to_string(kMaxNesting + 1) + " levels deep, more than the limit of " +
+                         std::to_string(kMaxNesting));
+      throw TooDeep{};
+    }
     if (at(Tok::kw_module)) return module();
     if (at(Tok::kw_use)) return use();
     fail(std::string("'module' or 'use' for the ") + where);
@@ -228,12 +248,15 @@ class Parser {
     if (!at(Tok::lbrace)) return n;
     take();
     n.header.last = index() - 1;
-    while (!at(Tok::rbrace)) {
-      if (at(Tok::end) || is_top_keyword(peek().kind)) fail("'}' to close module '" + n.name + "'");
-      try {
-        n.children.push_back(attach());
-      } catch (const SyntaxError&) {
-        sync_block();
+    {
+      const Deeper inside(m_depth);
+      while (!at(Tok::rbrace)) {
+        if (at(Tok::end) || is_top_keyword(peek().kind)) fail("'}' to close module '" + n.name + "'");
+        try {
+          n.children.push_back(attach());
+        } catch (const SyntaxError&) {
+          sync_block();
+        }
       }
     }
     if (n.children.empty()) {
@@ -324,8 +347,12 @@ class Parser {
       f.loc = loc(peek());
       const Token& t = peek();
       f.value = number(what);
-      if (!t.malformed && f.field != Field::phase && f.value < 0)
-        report(t, std::string(what) + " " + std::string(t.text) + " outside [0, inf)");
+      const double low = f.field == Field::phase ? -kMaxPhase : 0.0;
+      const double high = f.field == Field::amplitude ? kMaxAmplitude
+                          : f.field == Field::frequency ? kMaxFrequency : kMaxPhase;
+      if (!t.malformed && !(f.value >= low && f.value <= high))
+        report(t, std::string(what) + " " + std::string(t.text) + " outside [" + core::format_double(low) + ", " +
+                      core::format_double(high) + "]");
       s.fields.push_back(f);
     }
     s.span.last = index() - 1;
@@ -347,13 +374,14 @@ class Parser {
   const std::string& m_file;
   core::Diagnostics m_diags;
   int m_errors = 0;
+  int m_depth = 0;  // modules enclosing the node being read, in its block
   Document m_doc;
 };
 
 }  // namespace
 
 core::Result<Document> parse(std::string_view text, const std::string& file) {
-  return Parser(detail::lex(text, file), file).run();
+  return Parser(detail::lex(text, file, kMaxErrors), file).run();
 }
 
 std::string selector_text(const Setting& setting) {

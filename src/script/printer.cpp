@@ -1,5 +1,6 @@
 #include "script/printer.h"
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 
@@ -37,16 +38,36 @@ class Layout {
     lines.push_back({depth, std::move(text), span, kind});
   }
 
-  void node(const Node& n, int depth, const std::string& prefix, Span span, LineKind kind) {
-    const bool open = !n.is_use && !n.children.empty();
-    add(depth, prefix + node_header(n) + (open ? " {" : ""), span, kind);
-    if (!open) return;
-    for (const auto& a : n.children) {
-      std::string head = face_name(a.parent_face) + " -> " + face_name(a.child_face);
-      if (a.orient != 0) head += " orient " + std::to_string(a.orient);
-      node(a.node, depth + 1, head + " : ", {a.first_token, a.node.header.last}, LineKind::plain);
+  // a node and everything attached to it, with a stack of its own: documents of any depth
+  void node(const Node& root, int depth, const std::string& prefix, Span span, LineKind kind) {
+    struct Pending {
+      const Node* node;
+      int depth;
+      std::string prefix;  ///< the attachment before the node, "P5 -> P0 : "
+      Span span;
+      LineKind kind;
+      bool close;          ///< the node's closing brace rather than the node
+    };
+    std::vector<Pending> pending{{&root, depth, prefix, span, kind, false}};
+    while (!pending.empty()) {
+      const Pending p = std::move(pending.back());
+      pending.pop_back();
+      const Node& n = *p.node;
+      if (p.close) {
+        add(p.depth, "}", n.close, LineKind::close);
+        continue;
+      }
+      const bool open = !n.is_use && !n.children.empty();
+      add(p.depth, p.prefix + node_header(n) + (open ? " {" : ""), p.span, p.kind);
+      if (!open) continue;
+      pending.push_back({&n, p.depth, "", {}, LineKind::close, true});
+      for (auto a = n.children.rbegin(); a != n.children.rend(); ++a) {
+        std::string head = face_name(a->parent_face) + " -> " + face_name(a->child_face);
+        if (a->orient != 0) head += " orient " + std::to_string(a->orient);
+        pending.push_back({&a->node, p.depth + 1, head + " : ", {a->first_token, a->node.header.last},
+                           LineKind::plain, false});
+      }
     }
-    add(depth, "}", n.close, LineKind::close);
   }
 };
 
@@ -130,22 +151,26 @@ std::string print(const Document& doc) {
 }
 
 namespace {
-Node node_of(const robot::Robot& robot, int index) {
-  const auto& m = robot.modules[static_cast<std::size_t>(index)];
-  Node n;
-  n.name = robot::default_name(index);
-  n.kind = m.kind;
-  n.angle = m.angle;
-  for (int child : robot::children_of(robot, index)) {
-    const auto& c = robot.modules[static_cast<std::size_t>(child)];
+// the tree of a robot in one pass from its last module up: in preorder every child comes
+// after its parent, so a module is complete when it is reached
+Node tree_of(const robot::Robot& robot) {
+  std::vector<Node> nodes(robot.modules.size());
+  for (std::size_t i = nodes.size(); i-- > 0;) {
+    const auto& m = robot.modules[i];
+    Node& n = nodes[i];
+    n.name = robot::default_name(static_cast<int>(i));
+    n.kind = m.kind;
+    n.angle = m.angle;
+    std::reverse(n.children.begin(), n.children.end());  // attached last child first
+    if (i == 0) break;
     Attach a;
-    a.parent_face = c.parent_face;
-    a.child_face = c.child_face;
-    a.orient = c.orient;
-    a.node = node_of(robot, child);
-    n.children.push_back(std::move(a));
+    a.parent_face = m.parent_face;
+    a.child_face = m.child_face;
+    a.orient = m.orient;
+    a.node = std::move(n);
+    nodes[static_cast<std::size_t>(m.parent)].children.push_back(std::move(a));
   }
-  return n;
+  return nodes.empty() ? Node{} : std::move(nodes.front());
 }
 }  // namespace
 
@@ -153,7 +178,7 @@ Document document_of(const robot::Robot& robot, std::vector<std::string> header_
   Document doc;
   doc.name = robot.name;
   doc.header_comments = std::move(header_comments);
-  if (!robot.modules.empty()) doc.body = node_of(robot, 0);
+  doc.body = tree_of(robot);
   for (std::size_t i = 0; i < robot.modules.size(); ++i) {
     const auto& m = robot.modules[i];
     if (m.kind != robot::Kind::powered) continue;

@@ -15,7 +15,7 @@ std::string print(const Document& doc);
 
 /// A document for a robot that has no parts: modules named m0, m1, ... in preorder and
 /// one control line (all three fields) per powered module. `header_comments` are printed
-/// as '#' lines above the robot line.
+/// as '#' lines above the robot line. The robot's tree must be sound (validate_structure()).
 Document document_of(const robot::Robot& robot, std::vector<std::string> header_comments = {});
 
 /// print(document_of(robot, header_comments)).

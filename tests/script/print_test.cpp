@@ -123,5 +123,48 @@ TEST(Print, ValidNames) {
   EXPECT_FALSE(is_valid_name(""));
 }
 
+// a straight chain of `n` powered modules, as a checkpoint may hold a robot of any size
+robot::Robot chain_robot(int n) {
+  robot::Robot r;
+  r.name = "chain";
+  r.modules.resize(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) {
+    auto& m = r.modules[static_cast<std::size_t>(i)];
+    m.kind = robot::Kind::powered;
+    m.amplitude = 30;
+    m.phase = 45.0 * (i % 8);
+    if (i == 0) continue;
+    m.parent = i - 1;
+    m.parent_face = 5;
+  }
+  return r;
+}
+
+TEST(Print, ARobotOfAnyDepthHasADocument) {
+  // 200,000 levels: more than any script may nest, and once more than the stack held
+  Document doc = document_of(chain_robot(200000));
+  const Node* n = &doc.body;
+  int depth = 1;
+  for (; !n->children.empty(); ++depth) {
+    ASSERT_EQ(n->children.size(), 1u);
+    n = &n->children.front().node;
+  }
+  EXPECT_EQ(depth, 200000);
+  EXPECT_EQ(n->name, "m199999");
+  EXPECT_EQ(doc.control.size(), 200000u);
+  // building it walks the whole tree and stops at the module limit
+  const auto built = build(doc, "deep.adam", {}, {});
+  ASSERT_FALSE(built.ok());
+  EXPECT_EQ(built.diagnostics().size(), 1u);
+  EXPECT_EQ(built.diagnostics()[0].message, "the robot has more than 1000 modules");
+}
+
+TEST(Print, TheLargestRobotPrintsAndReadsBack) {
+  const robot::Robot r = chain_robot(1000);
+  const std::string text = print_robot(r);
+  EXPECT_NE(text.find("\n" + std::string(2 * 1000, ' ') + "P5 -> P0 : module m999 powered\n"), std::string::npos);
+  EXPECT_TRUE(robot::identical(load_ok(text).robot, r));
+}
+
 }  // namespace
 }  // namespace adam::script

@@ -4,6 +4,8 @@
 #include <cctype>
 #include <utility>
 
+#include "script/detail/utf8.h"
+
 namespace adam::script::detail {
 
 namespace {
@@ -57,10 +59,13 @@ bool is_number(std::string_view s) {
 
 class Lexer {
  public:
-  Lexer(std::string_view text, const std::string& file) : m_text(text), m_file(file) {}
+  Lexer(std::string_view text, const std::string& file, int max_errors)
+      : m_text(text), m_file(file), m_max_errors(max_errors) {}
 
   Lexed run() {
-    while (true) {
+    // a byte order mark may open the file; columns count from after it
+    if (m_text.substr(0, kBom.size()) == kBom) m_pos = m_line_start = m_column_pos = kBom.size();
+    while (static_cast<int>(m_out.diagnostics.size()) < m_max_errors) {
       skip_space();
       if (m_pos >= m_text.size()) break;
       const char c = m_text[m_pos];
@@ -75,13 +80,16 @@ class Lexer {
   }
 
  private:
+  static constexpr std::string_view kBom = "\xEF\xBB\xBF";
+
   void skip_space() {
     while (m_pos < m_text.size()) {
       const char c = m_text[m_pos];
       if (c == '\n') {
         ++m_pos;
         ++m_line;
-        m_line_start = m_pos;
+        m_line_start = m_column_pos = m_pos;
+        m_column = 1;
         if (m_line_has_item) m_line_has_item = false;
         else if (m_seen_item) m_blank = true;
       } else if (c == ' ' || c == '\t' || c == '\r') {
@@ -92,7 +100,22 @@ class Lexer {
     }
   }
 
-  int column(std::size_t pos) const { return static_cast<int>(pos - m_line_start) + 1; }
+  // characters, not bytes, counted on from the last position asked for on this line
+  int column(std::size_t pos) {
+    if (pos < m_column_pos) {
+      m_column_pos = m_line_start;
+      m_column = 1;
+    }
+    while (m_column_pos < pos) {
+      m_column_pos += utf8_char_at(m_text, m_column_pos).size;
+      ++m_column;
+    }
+    return m_column;
+  }
+
+  void error(std::size_t at, std::string message) {
+    m_out.diagnostics.push_back(core::error_at(m_file, m_line, column(at), std::move(message)));
+  }
 
   void comment() {
     const std::size_t start = m_pos;
@@ -126,6 +149,13 @@ class Lexer {
     if (kind != Tok::end) mark_item();
   }
 
+  // a letter of another script, which makes a bad name rather than a stray character
+  bool foreign_letter_at(std::size_t pos) const {
+    if (static_cast<unsigned char>(m_text[pos]) < 0x80) return false;
+    const Utf8Char c = utf8_char_at(m_text, pos);
+    return c.valid && is_foreign_letter(c.code);
+  }
+
   void token() {
     const std::size_t start = m_pos;
     const char c = m_text[m_pos];
@@ -135,13 +165,8 @@ class Lexer {
       push(Tok::arrow, start, m_pos);
     } else if (is_digit(c) || ((c == '-' || c == '+' || c == '.') && (is_digit(next) || c != '.'))) {
       number();
-    } else if (is_name_start(c)) {
-      while (m_pos < m_text.size() && is_name_char(m_text[m_pos])) ++m_pos;
-      const std::string_view word = m_text.substr(start, m_pos - start);
-      Tok kind = is_face(word) ? Tok::face : Tok::name;
-      for (const auto& [kw, tok] : kKeywords)
-        if (kw == word) kind = tok;
-      push(kind, start, m_pos);
+    } else if (is_name_start(c) || foreign_letter_at(m_pos)) {
+      word();
     } else if (c == '{' || c == '}' || c == ':' || c == '.' || c == '*') {
       ++m_pos;
       const Tok kind = c == '{' ? Tok::lbrace : c == '}' ? Tok::rbrace : c == ':' ? Tok::colon
@@ -150,6 +175,34 @@ class Lexer {
     } else {
       bad_character(start);
     }
+  }
+
+  // a name, keyword or face; letters of other scripts glued to it make one bad name
+  void word() {
+    const std::size_t start = m_pos;
+    std::size_t foreign = std::string_view::npos;  // its first character that is not ASCII
+    while (m_pos < m_text.size()) {
+      if (is_name_char(m_text[m_pos])) {
+        ++m_pos;
+      } else if (foreign_letter_at(m_pos)) {
+        if (foreign == std::string_view::npos) foreign = m_pos;
+        m_pos += utf8_char_at(m_text, m_pos).size;
+      } else {
+        break;
+      }
+    }
+    const std::string_view word = m_text.substr(start, m_pos - start);
+    if (foreign != std::string_view::npos) {
+      push(Tok::name, start, m_pos);
+      m_out.tokens.back().malformed = true;
+      const std::string letter = quote_char(utf8_char_at(m_text, foreign), m_text.substr(foreign));
+      error(start, "invalid name '" + std::string(word) + "': names are ASCII letters, digits and '_', not " + letter);
+      return;
+    }
+    Tok kind = is_face(word) ? Tok::face : Tok::name;
+    for (const auto& [kw, tok] : kKeywords)
+      if (kw == word) kind = tok;
+    push(kind, start, m_pos);
   }
 
   void number() {
@@ -171,27 +224,32 @@ class Lexer {
     }
     push(Tok::number, start, m_pos);
     if (!is_number(word)) {
-      m_out.diagnostics.push_back(core::error_at(
-          m_file, m_line, column(start), "malformed number '" + std::string(word) + "'"));
+      error(start, "malformed number '" + std::string(word) + "'");
       m_out.tokens.back().malformed = true;
     }
   }
 
+  // one whole UTF-8 character, shown so that the terminal prints it as it is (controls escaped)
   void bad_character(std::size_t start) {
-    // one whole UTF-8 sequence, so the message shows the character
-    std::size_t end = start + 1;
-    while (end < m_text.size() && (static_cast<unsigned char>(m_text[end]) & 0xC0) == 0x80) ++end;
-    m_out.diagnostics.push_back(core::error_at(
-        m_file, m_line, column(start),
-        "unexpected character '" + std::string(m_text.substr(start, end - start)) + "'"));
-    m_pos = end;
+    const Utf8Char c = utf8_char_at(m_text, start);
+    const std::string shown = quote_char(c, m_text.substr(start));
+    if (!c.valid)
+      error(start, "unexpected byte " + shown + ": the file is not UTF-8 text");
+    else if (c.code == 0xFEFF)
+      error(start, "unexpected byte order mark U+FEFF: it may only open the file");
+    else
+      error(start, "unexpected character " + shown);
+    m_pos = start + c.size;
     mark_item();
   }
 
   std::string_view m_text;
   const std::string& m_file;
+  int m_max_errors;
   std::size_t m_pos = 0;
   std::size_t m_line_start = 0;
+  std::size_t m_column_pos = 0;  // a position on this line whose column is known
+  int m_column = 1;
   int m_line = 1;
   bool m_line_has_item = false;  // a token or comment already stands on this line
   bool m_seen_item = false;
@@ -201,7 +259,9 @@ class Lexer {
 
 }  // namespace
 
-Lexed lex(std::string_view text, const std::string& file) { return Lexer(text, file).run(); }
+Lexed lex(std::string_view text, const std::string& file, int max_errors) {
+  return Lexer(text, file, max_errors).run();
+}
 
 std::string spelling(Tok kind) {
   switch (kind) {

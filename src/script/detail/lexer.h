@@ -1,6 +1,7 @@
 #pragma once
 // Tokens and comments of an Adam script. The lexer keeps comments (with the tokens they
-// follow) and blank lines so that `adam fmt` can put them back.
+// follow) and blank lines so that `adam fmt` can put them back. The text is UTF-8 (a byte
+// order mark may open it); outside comments only ASCII is allowed.
 
 #include <string>
 #include <string_view>
@@ -45,9 +46,9 @@ struct Token {
   Tok kind = Tok::end;
   std::string_view text;
   int line = 1;
-  int column = 1;
+  int column = 1;             ///< in characters (UTF-8 code points), not bytes
   bool blank_before = false;  ///< an empty line separates it from what came before
-  bool malformed = false;     ///< a bad number, already reported by the lexer
+  bool malformed = false;     ///< a bad number or name, already reported by the lexer
 };
 
 struct Comment {
@@ -64,7 +65,8 @@ struct Lexed {
   core::Diagnostics diagnostics;
 };
 
-Lexed lex(std::string_view text, const std::string& file);
+/// Stops after `max_errors` diagnostics, the end token where it stopped.
+Lexed lex(std::string_view text, const std::string& file, int max_errors);
 
 /// "'{'", "name 'leg'", "number 1.5", "end of file", ... for error messages.
 std::string describe(const Token& token);
