@@ -75,9 +75,9 @@ class Parser {
   [[noreturn]] void fail(const std::string& expected) {
     // one syntax error per token: the recovery that follows may meet it again, and the
     // lexer has already reported a malformed one
-    if (m_pos != m_last_error_pos && !peek().malformed) {
+    if (m_pos != m_last_error_pos) {
       m_last_error_pos = m_pos;
-      report(peek(), "expected " + expected + ", found " + detail::describe(peek()));
+      if (!peek().malformed) report(peek(), "expected " + expected + ", found " + detail::describe(peek()));
     }
     throw SyntaxError{};
   }
