@@ -6,7 +6,7 @@ BUILD   ?= build
 SANITIZE_BUILD ?= build-sanitize
 FUZZ_BUILD   := $(SANITIZE_BUILD)
 FUZZ_SECONDS ?= 300
-FUZZ_TARGETS := script config checkpoint
+FUZZ_TARGETS := script simulate config checkpoint
 JOBS    ?= $(shell nproc)
 ADAM    := $(BUILD)/adam
 

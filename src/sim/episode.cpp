@@ -85,7 +85,14 @@ EpisodeResult simulate(const robot::Robot& robot, const Settings& settings, cons
   core::Vec3 com = world.com();
   r.max_height = com.z();
   r.start_com = com;
-  for (long k = 0; k < total_steps; ++k) {
+  // a hinge target that is not finite (a frequency near 1e308 Hz) would abort ODE
+  for (const auto& h : world.hinges())
+    if (h.control.kind == robot::Kind::powered && !std::isfinite(target_angle(h.control, settings.seconds))) {
+      r.stop = Stop::not_finite;
+      r.reason = "the hinge of module " + robot::default_name(h.module) + " would be driven to a non-finite angle";
+      break;
+    }
+  for (long k = 0; k < total_steps && r.stop == Stop::completed; ++k) {
     world.step_controlled(static_cast<double>(k) * settings.dt);
     const double t = static_cast<double>(k + 1) * settings.dt;
     r.steps = k + 1;

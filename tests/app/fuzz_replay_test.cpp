@@ -9,6 +9,8 @@
 
 #include "evo/checkpoint.h"
 #include "fuzz/checks.h"
+#include "robot/robot.h"
+#include "sim/episode.h"
 #include "support/files.h"
 
 namespace adam::fuzz {
@@ -34,6 +36,44 @@ TEST(FuzzReplay, Script) {
   replay(top / "examples", ".adam", &check_script, count);
   replay(top / "tests/data", ".adam", &check_script, count);
   EXPECT_GT(count, 40);
+}
+
+TEST(FuzzReplay, Simulation) {
+  const fs::path top(ADAM_SOURCE_DIR);
+  int count = 0;
+  replay(top / "tests/data/fuzz/simulate", "", &check_simulation, count);
+  replay(top / "examples", ".adam", &check_simulation, count);
+  replay(top / "tests/data", ".adam", &check_simulation, count);
+  EXPECT_GT(count, 40);
+}
+
+TEST(FuzzReplay, ASimulationCheckPassesRefusedAndSoundScripts) {
+  // the script refuses what the physics cannot take, so the check passes it; a robot the
+  // script loads is simulated and passes when its episode is sound
+  const std::string huge = "robot r body { module a powered } control { default frequency 5e307 amplitude 10 }";
+  EXPECT_EQ(check_simulation(reinterpret_cast<const std::uint8_t*>(huge.data()), huge.size()), "");
+  const std::string walker = testing::read_file(testing::source_path("examples/caterpillar.adam"));
+  EXPECT_EQ(check_simulation(reinterpret_cast<const std::uint8_t*>(walker.data()), walker.size()), "");
+}
+
+TEST(FuzzReplay, TheSimulatorRefusesATargetThatIsNotFinite) {
+  // a robot made without the script (a checkpoint holds any double) stops with a reason
+  // instead of aborting inside ODE
+  robot::Robot r;
+  r.modules.resize(2);
+  r.modules[1].parent = 0;
+  r.modules[1].parent_face = 5;
+  r.modules[1].kind = robot::Kind::powered;
+  r.modules[1].frequency = 5e307;
+  r.modules[1].amplitude = 10;
+  sim::Settings settings;
+  settings.settle = 0.25;
+  settings.seconds = 0.75;
+  const sim::EpisodeResult result = sim::simulate(r, settings);
+  EXPECT_EQ(result.stop, sim::Stop::not_finite);
+  EXPECT_EQ(result.reason, "the hinge of module m1 would be driven to a non-finite angle");
+  EXPECT_EQ(result.steps, 0);
+  EXPECT_EQ(result.fitness, 0.0);
 }
 
 TEST(FuzzReplay, Config) {

@@ -2,9 +2,9 @@
 add_library(adam_fuzz_checks STATIC checks.cpp)
 target_link_libraries(adam_fuzz_checks PUBLIC adam_app)
 
-foreach(target script config checkpoint)
+foreach(target script simulate config checkpoint)
   add_executable(fuzz_${target} ${target}_fuzz.cpp)
   target_link_libraries(fuzz_${target} PRIVATE adam_fuzz_checks)
   target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
 endforeach()
-add_custom_target(fuzz_targets DEPENDS fuzz_script fuzz_config fuzz_checkpoint)
+add_custom_target(fuzz_targets DEPENDS fuzz_script fuzz_simulate fuzz_config fuzz_checkpoint)

@@ -1,11 +1,13 @@
 #include "checks.h"
 
+#include <cmath>
 #include <string_view>
 
 #include "app/config.h"
 #include "evo/bytes.h"
 #include "evo/checkpoint.h"
 #include "script/script.h"
+#include "sim/episode.h"
 
 namespace adam::fuzz {
 
@@ -25,6 +27,27 @@ std::string check_script(const std::uint8_t* data, std::size_t size) {
   const std::string plain = script::print_robot(loaded->robot);
   const auto flat = script::load(plain, "flat.adam");
   if (!flat || !robot::identical(flat->robot, loaded->robot)) return "the part-free form is another robot:\n" + plain;
+  return {};
+}
+
+std::string check_simulation(const std::uint8_t* data, std::size_t size) {
+  const std::string_view text(reinterpret_cast<const char*>(data), size);
+  const auto loaded = script::load(text, "fuzz.adam");
+  if (!loaded) return {};  // check_script looks at refusals
+  sim::Settings settings;
+  settings.settle = 0.25;
+  settings.seconds = 0.75;
+  const sim::EpisodeResult r = sim::simulate(loaded->robot, settings);
+  for (double v : {r.fitness, r.distance, r.seconds, r.path_length, r.mean_speed, r.max_height})
+    if (!std::isfinite(v)) return "a result that is not finite, stop " + std::string(sim::stop_name(r.stop));
+  if (r.stop != sim::Stop::completed) {
+    if (r.reason.empty()) return "a stop without a reason";
+    if (r.fitness != 0.0) return "a stopped episode with a fitness";
+    return {};
+  }
+  if (r.steps != 100) return "a completed episode of " + std::to_string(r.steps) + " steps, not 100";
+  if (r.fitness != r.distance) return "a completed episode whose fitness is not its distance";
+  if (!r.final_com.allFinite() || !r.start_com.allFinite()) return "a centre of mass that is not finite";
   return {};
 }
 

@@ -13,6 +13,11 @@ namespace adam::fuzz {
 /// loads to the identical robot and prints back unchanged.
 std::string check_script(const std::uint8_t* data, std::size_t size);
 
+/// Any text: a script that loads is simulated for 1 s (0.25 s settling, 0.75 s timed) with
+/// the default physics. The physics never aborts or crashes, and the episode ends as it
+/// promises: completed with a finite distance as its fitness, or stopped with a reason.
+std::string check_simulation(const std::uint8_t* data, std::size_t size);
+
 /// Any text: reading a config never crashes; a config that reads writes back to a text
 /// that reads to the same config.
 std::string check_config(const std::uint8_t* data, std::size_t size);

@@ -35,6 +35,13 @@ bool is_digit(char c) { return c >= '0' && c <= '9'; }
 
 bool is_face(std::string_view w) { return w.size() == 2 && w[0] == 'P' && is_digit(w[1]); }
 
+Tok word_kind(std::string_view word) {
+  if (is_face(word)) return Tok::face;
+  for (const auto& [kw, tok] : kKeywords)
+    if (kw == word) return tok;
+  return Tok::name;
+}
+
 // digits [. digits] [(e|E) [+|-] digits], after an optional sign
 bool is_number(std::string_view s) {
   std::size_t i = 0;
@@ -63,6 +70,7 @@ class Lexer {
       : m_text(text), m_file(file), m_max_errors(max_errors) {}
 
   Lexed run() {
+    m_out.tokens.reserve(m_text.size() / 4 + 1);  // a token and its space take about four bytes
     // a byte order mark may open the file; columns count from after it
     if (m_text.substr(0, kBom.size()) == kBom) m_pos = m_line_start = m_column_pos = kBom.size();
     while (static_cast<int>(m_out.diagnostics.size()) < m_max_errors) {
@@ -107,7 +115,8 @@ class Lexer {
       m_column = 1;
     }
     while (m_column_pos < pos) {
-      m_column_pos += utf8_char_at(m_text, m_column_pos).size;
+      const bool ascii = static_cast<unsigned char>(m_text[m_column_pos]) < 0x80;
+      m_column_pos += ascii ? 1 : utf8_char_at(m_text, m_column_pos).size;
       ++m_column;
     }
     return m_column;
@@ -199,10 +208,7 @@ class Lexer {
       error(start, "invalid name '" + std::string(word) + "': names are ASCII letters, digits and '_', not " + letter);
       return;
     }
-    Tok kind = is_face(word) ? Tok::face : Tok::name;
-    for (const auto& [kw, tok] : kKeywords)
-      if (kw == word) kind = tok;
-    push(kind, start, m_pos);
+    push(word_kind(word), start, m_pos);
   }
 
   void number() {
@@ -298,11 +304,6 @@ std::string describe(const Token& token) {
   }
 }
 
-bool is_reserved(std::string_view word) {
-  if (is_face(word)) return true;
-  for (const auto& [kw, tok] : kKeywords)
-    if (kw == word) return true;
-  return false;
-}
+bool is_reserved(std::string_view word) { return word_kind(word) != Tok::name; }
 
 }  // namespace adam::script::detail

@@ -3,6 +3,7 @@
 // follow) and blank lines so that `adam fmt` can put them back. The text is UTF-8 (a byte
 // order mark may open it); outside comments only ASCII is allowed.
 
+#include <cstdint>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -11,7 +12,7 @@
 
 namespace adam::script::detail {
 
-enum class Tok {
+enum class Tok : std::uint8_t {
   end,
   name,
   number,
@@ -43,10 +44,10 @@ enum class Tok {
 };
 
 struct Token {
-  Tok kind = Tok::end;
   std::string_view text;
   int line = 1;
   int column = 1;             ///< in characters (UTF-8 code points), not bytes
+  Tok kind = Tok::end;
   bool blank_before = false;  ///< an empty line separates it from what came before
   bool malformed = false;     ///< a bad number or name, already reported by the lexer
 };
