@@ -1,7 +1,8 @@
 #include "script/detail/lexer.h"
 
+#include <algorithm>
 #include <array>
-#include <cctype>
+#include <cstdint>
 #include <utility>
 
 #include "script/detail/utf8.h"
@@ -29,8 +30,22 @@ constexpr std::array<std::pair<std::string_view, Tok>, 16> kKeywords = {{
     {"powered", Tok::kw_powered},
 }};
 
-bool is_name_start(char c) { return std::isalpha(static_cast<unsigned char>(c)) || c == '_'; }
-bool is_name_char(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; }
+// classes of ASCII characters, whatever the locale; one look-up per character
+constexpr std::uint8_t kSpace = 1, kNameStart = 2, kNameChar = 4;
+constexpr std::array<std::uint8_t, 256> kClasses = [] {
+  std::array<std::uint8_t, 256> t{};
+  const auto set = [&t](char c, int classes) { t[static_cast<unsigned char>(c)] = static_cast<std::uint8_t>(classes); };
+  for (char c = 'a'; c <= 'z'; ++c) set(c, kNameStart | kNameChar);
+  for (char c = 'A'; c <= 'Z'; ++c) set(c, kNameStart | kNameChar);
+  for (char c = '0'; c <= '9'; ++c) set(c, kNameChar);
+  set('_', kNameStart | kNameChar);
+  for (char c : {' ', '\t', '\r'}) set(c, kSpace);
+  return t;
+}();
+
+bool is(char c, std::uint8_t cls) { return (kClasses[static_cast<unsigned char>(c)] & cls) != 0; }
+bool is_name_start(char c) { return is(c, kNameStart); }
+bool is_name_char(char c) { return is(c, kNameChar); }
 bool is_digit(char c) { return c >= '0' && c <= '9'; }
 
 bool is_face(std::string_view w) { return w.size() == 2 && w[0] == 'P' && is_digit(w[1]); }
@@ -72,7 +87,7 @@ class Lexer {
   Lexed run() {
     m_out.tokens.reserve(m_text.size() / 4 + 1);  // a token and its space take about four bytes
     // a byte order mark may open the file; columns count from after it
-    if (m_text.substr(0, kBom.size()) == kBom) m_pos = m_line_start = m_column_pos = kBom.size();
+    if (m_text.substr(0, kBom.size()) == kBom) m_pos = m_line_start = kBom.size();
     while (static_cast<int>(m_out.diagnostics.size()) < m_max_errors) {
       skip_space();
       if (m_pos >= m_text.size()) break;
@@ -96,11 +111,11 @@ class Lexer {
       if (c == '\n') {
         ++m_pos;
         ++m_line;
-        m_line_start = m_column_pos = m_pos;
-        m_column = 1;
+        m_line_start = m_pos;
+        m_extra = 0;
         if (m_line_has_item) m_line_has_item = false;
         else if (m_seen_item) m_blank = true;
-      } else if (c == ' ' || c == '\t' || c == '\r') {
+      } else if (is(c, kSpace)) {
         ++m_pos;
       } else {
         break;
@@ -108,19 +123,10 @@ class Lexer {
     }
   }
 
-  // characters, not bytes, counted on from the last position asked for on this line
-  int column(std::size_t pos) {
-    if (pos < m_column_pos) {
-      m_column_pos = m_line_start;
-      m_column = 1;
-    }
-    while (m_column_pos < pos) {
-      const bool ascii = static_cast<unsigned char>(m_text[m_column_pos]) < 0x80;
-      m_column_pos += ascii ? 1 : utf8_char_at(m_text, m_column_pos).size;
-      ++m_column;
-    }
-    return m_column;
-  }
+  // in characters, not bytes: m_extra counts the bytes of this line, before the position
+  // being read, that are not the first of their character
+  int column(std::size_t pos) const { return static_cast<int>(pos - m_line_start - m_extra) + 1; }
+  void passed(const Utf8Char& c) { m_extra += c.size - 1; }
 
   void error(std::size_t at, std::string message) {
     m_out.diagnostics.push_back(core::error_at(m_file, m_line, column(at), std::move(message)));
@@ -128,7 +134,14 @@ class Lexer {
 
   void comment() {
     const std::size_t start = m_pos;
-    while (m_pos < m_text.size() && m_text[m_pos] != '\n') ++m_pos;
+    m_pos = std::min(m_text.find('\n', m_pos), m_text.size());
+    // only the end of the file can follow a comment on its line and need a column
+    if (m_pos == m_text.size())
+      for (std::size_t i = start; i < m_pos;) {
+        const Utf8Char c = utf8_char_at(m_text, i);
+        passed(c);
+        i += c.size;
+      }
     std::size_t end = m_pos;
     while (end > start && (m_text[end - 1] == ' ' || m_text[end - 1] == '\t' || m_text[end - 1] == '\r')) --end;
     Comment c;
@@ -190,12 +203,15 @@ class Lexer {
   void word() {
     const std::size_t start = m_pos;
     std::size_t foreign = std::string_view::npos;  // its first character that is not ASCII
+    std::size_t extra = 0;  // for m_extra, once the word's own column is taken
     while (m_pos < m_text.size()) {
       if (is_name_char(m_text[m_pos])) {
         ++m_pos;
       } else if (foreign_letter_at(m_pos)) {
         if (foreign == std::string_view::npos) foreign = m_pos;
-        m_pos += utf8_char_at(m_text, m_pos).size;
+        const std::size_t size = utf8_char_at(m_text, m_pos).size;
+        extra += size - 1;
+        m_pos += size;
       } else {
         break;
       }
@@ -206,6 +222,7 @@ class Lexer {
       m_out.tokens.back().malformed = true;
       const std::string letter = quote_char(utf8_char_at(m_text, foreign), m_text.substr(foreign));
       error(start, "invalid name '" + std::string(word) + "': names are ASCII letters, digits and '_', not " + letter);
+      m_extra += extra;
       return;
     }
     push(word_kind(word), start, m_pos);
@@ -245,6 +262,7 @@ class Lexer {
       error(start, "unexpected byte order mark U+FEFF: it may only open the file");
     else
       error(start, "unexpected character " + shown);
+    passed(c);
     m_pos = start + c.size;
     mark_item();
   }
@@ -254,8 +272,7 @@ class Lexer {
   int m_max_errors;
   std::size_t m_pos = 0;
   std::size_t m_line_start = 0;
-  std::size_t m_column_pos = 0;  // a position on this line whose column is known
-  int m_column = 1;
+  std::size_t m_extra = 0;  // bytes on this line after the first of each character read
   int m_line = 1;
   bool m_line_has_item = false;  // a token or comment already stands on this line
   bool m_seen_item = false;
