@@ -36,7 +36,7 @@ class Parser {
     m_errors = static_cast<int>(m_diags.size());
   }
 
-  core::Result<Document> run() {
+  Document run(core::Diagnostics& diagnostics) {
     if (m_errors >= kMaxErrors) {
       m_pos = m_tokens.size() - 1;  // where the lexer stopped
       stop(true);
@@ -46,7 +46,7 @@ class Parser {
     if (m_stop && m_too_many)
       m_diags.push_back(core::error_at(m_file, m_stop_loc.line, m_stop_loc.column,
                                        "too many errors (" + std::to_string(kMaxErrors) + "), stopping"));
-    if (core::has_errors(m_diags)) return std::move(m_diags);
+    diagnostics = std::move(m_diags);
     return std::move(m_doc);
   }
 
@@ -74,6 +74,7 @@ class Parser {
   void report(const Token& t, std::string message) { report_at(loc(t), std::move(message)); }
   void report_at(Loc where, std::string message) {
     if (m_stop) return;
+    if (m_diags.empty()) m_diags.reserve(static_cast<std::size_t>(kMaxErrors) + 1);  // and the last line
     m_diags.push_back(core::error_at(m_file, where.line, where.column, std::move(message)));
     if (++m_errors >= kMaxErrors) stop(true);
   }
@@ -428,8 +429,15 @@ class Parser {
 
 }  // namespace
 
+Document parse(std::string_view text, const std::string& file, core::Diagnostics& diagnostics) {
+  return Parser(detail::lex(text, file, kMaxErrors), file).run(diagnostics);
+}
+
 core::Result<Document> parse(std::string_view text, const std::string& file) {
-  return Parser(detail::lex(text, file, kMaxErrors), file).run();
+  core::Diagnostics diagnostics;
+  Document doc = parse(text, file, diagnostics);
+  if (!diagnostics.empty()) return diagnostics;
+  return doc;
 }
 
 std::string selector_text(const Setting& setting) {

@@ -14,4 +14,8 @@ namespace adam::script {
 
 core::Result<Document> parse(std::string_view text, const std::string& file);
 
+/// The same for callers that go on with the diagnostics: they are moved into `diagnostics`
+/// (left empty when the text parses) and the document, whole only then, is returned.
+Document parse(std::string_view text, const std::string& file, core::Diagnostics& diagnostics);
+
 }  // namespace adam::script

@@ -4,11 +4,12 @@ namespace adam::script {
 
 core::Result<Loaded> load(std::string_view text, const std::string& file, const robot::Geometry& geometry,
                           const robot::Limits& limits) {
-  auto doc = parse(text, file);
-  if (!doc) return doc.diagnostics();
-  auto built = build(*doc, file, geometry, limits);
+  core::Diagnostics diagnostics;
+  Document doc = parse(text, file, diagnostics);
+  if (!diagnostics.empty()) return diagnostics;
+  auto built = build(doc, file, geometry, limits);
   if (!built) return built.diagnostics();
-  return Loaded{std::move(doc).value(), std::move(built->robot), std::move(built->paths)};
+  return Loaded{std::move(doc), std::move(built->robot), std::move(built->paths)};
 }
 
 core::Result<std::string> format(std::string_view text, const std::string& file) {

@@ -129,6 +129,7 @@ class Lexer {
   void passed(const Utf8Char& c) { m_extra += c.size - 1; }
 
   void error(std::size_t at, std::string message) {
+    if (m_out.diagnostics.empty()) m_out.diagnostics.reserve(static_cast<std::size_t>(m_max_errors) + 1);
     m_out.diagnostics.push_back(core::error_at(m_file, m_line, column(at), std::move(message)));
   }
 
