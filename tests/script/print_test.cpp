@@ -121,6 +121,12 @@ TEST(Print, ValidNames) {
   EXPECT_FALSE(is_valid_name("P3"));
   EXPECT_FALSE(is_valid_name("a-b"));
   EXPECT_FALSE(is_valid_name(""));
+  for (const char* keyword : {"robot", "part", "body", "control", "module", "use", "as", "angle", "orient", "default",
+                              "amplitude", "frequency", "phase", "rigid", "elastic", "powered"}) {
+    EXPECT_FALSE(is_valid_name(keyword)) << keyword;
+    EXPECT_TRUE(is_valid_name(std::string(keyword) + "s")) << keyword;
+    EXPECT_TRUE(is_valid_name(std::string(keyword).substr(1))) << keyword;
+  }
 }
 
 // a straight chain of `n` powered modules, as a checkpoint may hold a robot of any size

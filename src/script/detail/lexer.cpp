@@ -11,24 +11,37 @@ namespace adam::script::detail {
 
 namespace {
 
+// sorted by length, so that a word is only compared with the keywords of its own length
 constexpr std::array<std::pair<std::string_view, Tok>, 16> kKeywords = {{
-    {"robot", Tok::kw_robot},
+    {"as", Tok::kw_as},
+    {"use", Tok::kw_use},
     {"part", Tok::kw_part},
     {"body", Tok::kw_body},
-    {"control", Tok::kw_control},
-    {"module", Tok::kw_module},
-    {"use", Tok::kw_use},
-    {"as", Tok::kw_as},
+    {"robot", Tok::kw_robot},
     {"angle", Tok::kw_angle},
-    {"orient", Tok::kw_orient},
-    {"default", Tok::kw_default},
-    {"amplitude", Tok::kw_amplitude},
-    {"frequency", Tok::kw_frequency},
     {"phase", Tok::kw_phase},
     {"rigid", Tok::kw_rigid},
+    {"module", Tok::kw_module},
+    {"orient", Tok::kw_orient},
+    {"control", Tok::kw_control},
+    {"default", Tok::kw_default},
     {"elastic", Tok::kw_elastic},
     {"powered", Tok::kw_powered},
+    {"amplitude", Tok::kw_amplitude},
+    {"frequency", Tok::kw_frequency},
 }};
+constexpr std::size_t kLongestKeyword = 9;
+
+// kByLength[n] is the first keyword of length n or more
+constexpr std::array<std::size_t, kLongestKeyword + 2> kByLength = [] {
+  std::array<std::size_t, kLongestKeyword + 2> first{};
+  for (std::size_t n = 0; n < first.size(); ++n) {
+    first[n] = kKeywords.size();
+    for (std::size_t k = kKeywords.size(); k-- > 0;)
+      if (kKeywords[k].first.size() >= n) first[n] = k;
+  }
+  return first;
+}();
 
 // classes of ASCII characters, whatever the locale; one look-up per character
 constexpr std::uint8_t kSpace = 1, kNameStart = 2, kNameChar = 4;
@@ -52,8 +65,9 @@ bool is_face(std::string_view w) { return w.size() == 2 && w[0] == 'P' && is_dig
 
 Tok word_kind(std::string_view word) {
   if (is_face(word)) return Tok::face;
-  for (const auto& [kw, tok] : kKeywords)
-    if (kw == word) return tok;
+  if (word.size() > kLongestKeyword) return Tok::name;
+  for (std::size_t k = kByLength[word.size()]; k < kByLength[word.size() + 1]; ++k)
+    if (kKeywords[k].first == word) return kKeywords[k].second;
   return Tok::name;
 }
 
