@@ -42,7 +42,7 @@ struct Node {
   Loc part_loc;
 
   Node() = default;
-  Node(const Node&) = default;
+  Node(const Node&) = default;  ///< one call per level: for documents the parser made (kMaxNesting deep)
   Node(Node&&) noexcept = default;
   Node& operator=(const Node&) = default;
   Node& operator=(Node&&) noexcept = default;

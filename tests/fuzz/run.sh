@@ -4,7 +4,8 @@
 # Seeds: examples/ and tests/data/ (the robots or configs there, and every input saved in
 # tests/data/fuzz/TARGET/, such as the checkpoint of a small run); the script targets also
 # get the words of the language (script.dict). A crash leaves its input in
-# FUZZ_BUILD_DIR/crashes/ and exits 1.
+# FUZZ_BUILD_DIR/crashes/ and exits 1. Each target has its corpus to itself, so it is not
+# read back for inputs of other processes (-reload=0).
 set -euo pipefail
 build=$1 target=$2 seconds=$3
 top=$(cd "$(dirname "$0")/../.." && pwd)
@@ -23,7 +24,7 @@ for f in "${seeds[@]}" "$top"/tests/data/fuzz/"$target"/*; do
 done
 log=$build/fuzz_$target.log
 if ! "$build/tests/fuzz/fuzz_$target" "$corpus" -max_total_time="$seconds" -max_len=4096 "${options[@]}" \
-      -artifact_prefix="$build/crashes/$target-" -print_final_stats=1 >"$log" 2>&1; then
+      -reload=0 -artifact_prefix="$build/crashes/$target-" -print_final_stats=1 >"$log" 2>&1; then
   tail -40 "$log" >&2
   echo "fuzz_$target found a failing input: see $build/crashes/ (add it to tests/data/fuzz/$target/)" >&2
   exit 1
