@@ -267,7 +267,7 @@ class Lexer {
     }
   }
 
-  // one whole UTF-8 character, shown so that the terminal prints it as it is (controls escaped)
+  // one whole UTF-8 character or one stray byte, never echoed raw (quote_char)
   void bad_character(std::size_t start) {
     const Utf8Char c = utf8_char_at(m_text, start);
     const std::string shown = quote_char(c, m_text.substr(start));
