@@ -1,7 +1,9 @@
 #pragma once
 // Tokens and comments of an Adam script. The lexer keeps comments (with the tokens they
-// follow) and blank lines so that `adam fmt` can put them back.
+// follow) and blank lines so that `adam fmt` can put them back. The text is UTF-8 (a byte
+// order mark may open it); outside comments only ASCII is allowed.
 
+#include <cstdint>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -10,7 +12,7 @@
 
 namespace adam::script::detail {
 
-enum class Tok {
+enum class Tok : std::uint8_t {
   end,
   name,
   number,
@@ -42,12 +44,12 @@ enum class Tok {
 };
 
 struct Token {
-  Tok kind = Tok::end;
   std::string_view text;
   int line = 1;
-  int column = 1;
+  int column = 1;             ///< in characters (UTF-8 code points), not bytes
+  Tok kind = Tok::end;
   bool blank_before = false;  ///< an empty line separates it from what came before
-  bool malformed = false;     ///< a bad number, already reported by the lexer
+  bool malformed = false;     ///< a bad number or name, already reported by the lexer
 };
 
 struct Comment {
@@ -64,7 +66,8 @@ struct Lexed {
   core::Diagnostics diagnostics;
 };
 
-Lexed lex(std::string_view text, const std::string& file);
+/// Stops after `max_errors` diagnostics, the end token where it stopped.
+Lexed lex(std::string_view text, const std::string& file, int max_errors);
 
 /// "'{'", "name 'leg'", "number 1.5", "end of file", ... for error messages.
 std::string describe(const Token& token);
