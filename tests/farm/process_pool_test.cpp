@@ -1,5 +1,6 @@
 #include "farm/process_pool.h"
 
+#include <fcntl.h>
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/time.h>
@@ -8,6 +9,7 @@
 
 #include <chrono>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <optional>
 #include <thread>
@@ -17,6 +19,7 @@
 #include "evo/evolution.h"
 #include "evo/random_robot.h"
 #include "farm/job_codec.h"
+#include "support/files.h"
 
 namespace adam::farm {
 namespace {
@@ -25,6 +28,7 @@ using namespace adam::evo;  // the GA types the pool evaluates
 
 using evo::testing::analytic_fitness;
 using evo::testing::small_config;
+namespace fs = std::filesystem;
 
 std::vector<robot::Robot> robots(int n, std::uint64_t seed) {
   std::vector<robot::Robot> out;
@@ -161,26 +165,28 @@ TEST(ProcessPool, NoZombiesAndAPromptShutdown) {
   EXPECT_TRUE(no_children_left());
 }
 
-// where a busy worker says that it has started its endless evaluation
-int g_busy_fd = -1;
+// where a busy worker says that it has started its endless evaluation: a file that the worker
+// opens itself, since workers close every descriptor they inherit
+std::string g_busy_file;
 
 Evaluation busy_forever(const robot::Robot&) {
-  if (::write(g_busy_fd, "b", 1) != 1) ::_exit(9);
+  const int fd = ::open(g_busy_file.c_str(), O_WRONLY | O_APPEND | O_CREAT, 0600);
+  if (fd < 0 || ::write(fd, "b", 1) != 1) ::_exit(9);
+  ::close(fd);
   ::sleep(100);
   return {};
 }
 
 TEST(ProcessPool, WorkersDieWithTheProcessThatMadeThem) {
-  int report[2], busy[2];
+  adam::testing::TempDir tmp;
+  g_busy_file = tmp / "busy";
+  int report[2];
   ASSERT_EQ(::pipe(report), 0);
-  ASSERT_EQ(::pipe(busy), 0);
   const pid_t master = ::fork();
   ASSERT_GE(master, 0);
   if (master == 0) {
     // a master that reports its workers' ids, then waits on two evaluations that never end
     ::close(report[0]);
-    ::close(busy[0]);
-    g_busy_fd = busy[1];
     ProcessPool pool(busy_forever, {2, 1000.0});
     const auto pids = pool.worker_pids();
     const ssize_t n = ::write(report[1], pids.data(), pids.size() * sizeof(int));
@@ -188,14 +194,17 @@ TEST(ProcessPool, WorkersDieWithTheProcessThatMadeThem) {
     ::_exit(n > 0 ? 0 : 1);
   }
   ::close(report[1]);
-  ::close(busy[1]);
   int pids[2] = {};
   ASSERT_EQ(::read(report[0], pids, sizeof pids), static_cast<ssize_t>(sizeof pids));
-  char started[2];
-  ASSERT_EQ(::read(busy[0], started, 1), 1);
-  ASSERT_EQ(::read(busy[0], started + 1, 1), 1);
   ::close(report[0]);
-  ::close(busy[0]);
+  const auto started = [] {
+    std::error_code ec;
+    const auto size = fs::file_size(g_busy_file, ec);
+    return !ec && size == 2;
+  };
+  for (int t = 0; t < 1000 && !started(); ++t)
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  ASSERT_TRUE(started()) << "both workers should have started";
   // both workers sleep inside an evaluation, deaf to their pipe: only the death signal ends them
   ::kill(master, SIGKILL);
   int status = 0;

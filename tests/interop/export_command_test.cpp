@@ -102,11 +102,12 @@ TEST_F(Export, AnUnwritableOutputIsRefusedAndLeavesNothing) {
   // a folder that does not exist, and a folder where the file should be
   auto r = run_cli({"export", example("biped"), "--urdf", tmp / "no/such/dir/b.urdf"});
   EXPECT_EQ(r.code, kExitInvalid);
-  EXPECT_NE(r.err.find("cannot write '" + tmp / "no/such/dir/b.urdf" + "'"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find(tmp / "no/such/dir/b.urdf" + ": error: output: no such folder"), std::string::npos)
+      << r.err;
   fs::create_directory(tmp / "taken.xml");
   r = run_cli({"export", example("biped"), "--mjcf", tmp / "taken.xml"});
   EXPECT_EQ(r.code, kExitInvalid);
-  EXPECT_NE(r.err.find("'" + tmp / "taken.xml" + "'"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find(tmp / "taken.xml" + ": error: output: is a folder"), std::string::npos) << r.err;
   EXPECT_TRUE(fs::is_directory(tmp / "taken.xml"));
   EXPECT_TRUE(fs::is_empty(tmp / "taken.xml"));
   EXPECT_EQ(listing(tmp.path()), (std::vector<std::string>{"taken.xml"}));
