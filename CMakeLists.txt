@@ -28,6 +28,13 @@ endif()
 if(ADAM_WARNINGS_AS_ERRORS)
   target_compile_options(adam_flags INTERFACE -Werror)
 endif()
+# [loading] the libraries go into adam and into the plugins it opens on first use
+# (docs/architecture.md, "Loading"), so their code is position-independent; calls within a
+# library bind directly, as in an executable. A program records only the shared libraries
+# it calls, whatever its libraries' link interfaces name.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+target_compile_options(adam_flags INTERFACE -fno-semantic-interposition)
+target_link_options(adam_flags INTERFACE -Wl,--as-needed)
 if(ADAM_SANITIZE OR ADAM_FUZZ)
   target_compile_options(adam_flags INTERFACE
     -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)

@@ -1,4 +1,7 @@
-# the command-line front end; a library so that tests can drive the commands in-process
+# the command-line front end; a library so that tests can drive the commands in-process.
+# It holds no media and no MPI: those are plugins opened on first use (plugins.h). The
+# camera names come from render's camera.cpp, plain math: a program takes from a static
+# library only the objects it uses, and --as-needed leaves OSMesa out of adam.
 add_library(adam_app STATIC
   cli.cpp
   cli_options.cpp
@@ -11,9 +14,17 @@ add_library(adam_app STATIC
   cmd_export.cpp
   image_size.cpp
   interrupt.cpp
+  plugins.cpp
   progress.cpp)
-target_link_libraries(adam_app PUBLIC adam_farm adam_report adam_interop CLI11::CLI11)
+target_link_libraries(adam_app PUBLIC adam_farm adam_runs adam_interop adam_render CLI11::CLI11 ${CMAKE_DL_LIBS})
+
+# the media pipeline and the report, for the commands that draw, film and report
+add_library(adam_media_plugin MODULE media_plugin.cpp)
+target_link_libraries(adam_media_plugin PRIVATE adam_report adam_media)
+adam_plugin(adam_media_plugin adam_media)
 
 add_executable(adam main.cpp)
 target_link_libraries(adam PRIVATE adam_app)
 set_target_properties(adam PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+# building adam builds what it opens
+add_dependencies(adam adam_media_plugin adam_mpi_plugin)

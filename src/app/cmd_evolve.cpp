@@ -8,10 +8,11 @@
 
 #include "app/commands.h"
 #include "app/interrupt.h"
+#include "app/plugins.h"
 #include "app/progress.h"
 #include "core/machine.h"
 #include "core/numbers.h"
-#include "farm/mpi_evaluator.h"
+#include "farm/mpi_launcher.h"
 #include "farm/process_pool.h"
 #include "runs/baselines.h"
 #include "runs/config.h"
@@ -179,26 +180,46 @@ int evolve_in_pool(Setup& setup, const EvolveOptions& options, std::ostream& out
   return evolve(setup, pool, pool.workers(), options, out, err);
 }
 
+// MPI_Init for the life of the object, MPI_Finalize after it (libadam_mpi.so's session)
+class MpiSession {
+ public:
+  explicit MpiSession(const farm::MpiPlugin& mpi) : m_mpi(mpi) { m_mpi.start(m_rank, m_size); }
+  ~MpiSession() { m_mpi.finish(); }
+  MpiSession(const MpiSession&) = delete;
+  MpiSession& operator=(const MpiSession&) = delete;
+  int rank() const { return m_rank; }
+  int size() const { return m_size; }
+
+ private:
+  const farm::MpiPlugin& m_mpi;
+  int m_rank = 0;
+  int m_size = 1;
+};
+
 // under mpirun: rank 0 runs the evolution, the other ranks only evaluate, with the
-// settings rank 0 sends them (they touch no file)
+// settings rank 0 sends them (they touch no file). MPI lives in libadam_mpi.so, opened
+// only here (app/plugins.h).
 int evolve_mpi(const EvolveOptions& options, std::ostream& out, std::ostream& err) {
-  farm::MpiSession mpi(nullptr, nullptr);
+  const auto opened = mpi_plugin();
+  if (!opened) return fail(err, opened.diagnostics());
+  const farm::MpiPlugin& plugin = **opened;
+  MpiSession mpi(plugin);
   if (mpi.rank() > 0) {
     std::signal(SIGINT, SIG_IGN);  // Ctrl-C is rank 0's to handle
-    const std::string settings = farm::broadcast_from_root("");
+    const std::string settings = plugin.broadcast_from_root("");
     if (settings.empty()) return kExitInvalid;  // rank 0 could not start the run
     const auto config = runs::parse_config(settings, "settings from rank 0");
     if (!config) return fail(err, config.diagnostics());
-    farm::serve_mpi_rank(evaluator_for(options, config->simulation), config->evolution.worker_time_limit);
+    plugin.serve_rank(evaluator_for(options, config->simulation), config->evolution.worker_time_limit);
     return kExitOk;
   }
   auto setup = setup_run(options);
-  farm::broadcast_from_root(setup ? runs::write_config(setup->config) : "");
+  plugin.broadcast_from_root(setup ? runs::write_config(setup->config) : "");
   if (!setup) return fail(err, setup.diagnostics());
   // a single rank keeps the worker processes, and with them the crash and hang guards
   if (mpi.size() < 2) return evolve_in_pool(*setup, options, out, err);
-  farm::MpiEvaluator evaluator(mpi.size());
-  return evolve(*setup, evaluator, evaluator.workers(), options, out, err);
+  const auto evaluator = plugin.make_evaluator(mpi.size());
+  return evolve(*setup, *evaluator, mpi.size() - 1, options, out, err);  // ranks 1 … size-1 evaluate
 }
 
 }  // namespace

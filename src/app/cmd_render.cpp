@@ -2,12 +2,10 @@
 
 #include "app/commands.h"
 #include "app/image_size.h"
+#include "app/plugins.h"
 #include "core/atomic_file.h"
 #include "core/files.h"
-#include "media/shader_files.h"
-#include "media/still.h"
 #include "script/script.h"
-#include "video/png.h"
 
 namespace adam::app {
 
@@ -28,27 +26,18 @@ int run_render(const RenderOptions& options, std::ostream& out, std::ostream& er
     err << core::format_all(loaded.diagnostics());
     return kExitInvalid;
   }
-  const auto shaders = media::load_shaders(options.shaders);
+  // drawing needs the media library (app/plugins.h), opened once the robot is known good
+  const auto media = media_plugin();
+  if (!media) {
+    err << core::format_all(media.diagnostics());
+    return kExitInvalid;
+  }
+  const auto shaders = (*media)->load_shaders(options.shaders);
   if (!shaders) {
     err << core::format_all(shaders.diagnostics());
     return kExitInvalid;
   }
-  render::RendererDef def;
-  def.width = size->width;
-  def.height = size->height;
-  auto renderer = render::Renderer::create(def, *shaders);
-  if (!renderer) {
-    err << core::format_all(renderer.diagnostics());
-    return kExitInvalid;
-  }
-  render::CameraDef camera;
-  camera.mode = *mode;
-  const auto image = media::render_still(renderer.value(), loaded->robot, camera);
-  if (!image) {
-    err << core::format_all(image.diagnostics());
-    return kExitInvalid;
-  }
-  const auto png = video::encode_png(*image);
+  const auto png = (*media)->picture_png(loaded->robot, {size->width, size->height, *mode, &shaders.value()});
   if (!png) {
     err << core::format_all(png.diagnostics());
     return kExitInvalid;

@@ -5,8 +5,7 @@
 #include "core/atomic_file.h"
 #include "core/files.h"
 #include "core/numbers.h"
-#include "media/movie.h"
-#include "media/shader_files.h"
+#include "app/plugins.h"
 #include "runs/config.h"
 #include "runs/episode_json.h"
 #include "runs/trajectory_csv.h"
@@ -51,9 +50,11 @@ int run_simulate(const SimulateOptions& options, std::ostream& out, std::ostream
     err << core::format_all(loaded.diagnostics());
     return kExitInvalid;
   }
-  // a movie's inputs are checked before the simulation runs
+  // a movie's inputs are checked before the simulation runs; only a movie opens the media
+  // library (app/plugins.h)
   media::MovieOptions movie;
   render::ShaderSources shaders;
+  const MediaPlugin* media = nullptr;
   if (!options.video.empty()) {
     const auto size = parse_image_size(options.size);
     const auto camera = render::camera_mode_from_name(options.camera);
@@ -61,7 +62,13 @@ int run_simulate(const SimulateOptions& options, std::ostream& out, std::ostream
       err << "adam simulate: bad --size or --camera\n";
       return kExitUsage;
     }
-    auto loaded_shaders = media::load_shaders(options.shaders);
+    const auto opened = media_plugin();
+    if (!opened) {
+      err << core::format_all(opened.diagnostics());
+      return kExitInvalid;
+    }
+    media = *opened;
+    auto loaded_shaders = media->load_shaders(options.shaders);
     if (!loaded_shaders) {
       err << core::format_all(loaded_shaders.diagnostics());
       return kExitInvalid;
@@ -87,9 +94,9 @@ int run_simulate(const SimulateOptions& options, std::ostream& out, std::ostream
   if (!options.video.empty()) {
     // the stills span the movie, which lasts as long as the recording
     if (!options.frames.empty())
-      movie.still_times = media::stills_every(options.frame_every,
+      movie.still_times = media->stills_every(options.frame_every,
                                               static_cast<double>(trajectory.frames.size()) / trajectory.fps);
-    const auto made = media::write_movie(loaded->robot, trajectory, options.video, movie);
+    const auto made = media->write_movie(loaded->robot, trajectory, options.video, movie);
     if (!made) {
       err << core::format_all(made.diagnostics());
       return kExitInvalid;

@@ -1,7 +1,14 @@
-# the worker farm: robots evaluated in worker processes or on MPI ranks (the only MPI user)
+# the worker farm: robots evaluated in worker processes (adam_farm, part of adam) or on
+# MPI ranks (libadam_mpi.so, the only MPI user, which adam evolve opens under MPI)
 add_library(adam_farm STATIC
   job_codec.cpp
   process_pool.cpp
-  mpi_evaluator.cpp)
+  mpi_launcher.cpp)
+target_link_libraries(adam_farm PUBLIC adam_evo)
+
 find_package(MPI REQUIRED COMPONENTS CXX)
-target_link_libraries(adam_farm PUBLIC adam_evo PRIVATE MPI::MPI_CXX)
+add_library(adam_mpi_plugin MODULE
+  mpi_plugin.cpp
+  mpi_evaluator.cpp)
+target_link_libraries(adam_mpi_plugin PRIVATE adam_farm MPI::MPI_CXX)
+adam_plugin(adam_mpi_plugin adam_mpi)

@@ -10,6 +10,8 @@
 // resumed, with or without MPI.
 //
 // NOTE: MPI must be initialised (mpi_session) before these are made, from one thread.
+// This code lives in libadam_mpi.so (farm/mpi_plugin.h); launched_by_mpi() is in
+// farm/mpi_launcher.h.
 
 #include <memory>
 #include <string>
@@ -32,9 +34,6 @@ class MpiSession {
   int m_rank = 0;
   int m_size = 1;
 };
-
-/// Whether this process was started by an MPI launcher (mpirun, mpiexec, srun).
-bool launched_by_mpi();
 
 /// Rank 0's side, handing robots to ranks 1 … size-1 (size ≥ 2: a single rank has
 /// nobody to hand them to and uses a ProcessPool instead).

@@ -1,0 +1,46 @@
+// The entry point of libadam_media.so (app/media_plugin.h); built into that library only.
+
+#include "app/media_plugin.h"
+
+#include "core/version.h"
+#include "media/shader_files.h"
+#include "media/still.h"
+#include "render/renderer.h"
+#include "video/png.h"
+
+namespace adam::app {
+
+namespace {
+
+core::Result<std::string> picture_png(const robot::Robot& robot, const PictureRequest& request) {
+  render::RendererDef def;
+  def.width = request.width;
+  def.height = request.height;
+  auto renderer = render::Renderer::create(def, request.shaders ? *request.shaders : render::builtin_shaders());
+  if (!renderer) return renderer.diagnostics();
+  render::CameraDef camera;
+  camera.mode = request.camera;
+  const auto image = media::render_still(renderer.value(), robot, camera);
+  if (!image) return image.diagnostics();
+  return video::encode_png(*image);
+}
+
+MediaPlugin make_table() {
+  MediaPlugin t;
+  t.version = core::version();
+  t.load_shaders = &media::load_shaders;
+  t.stills_every = &media::stills_every;
+  t.write_movie = &media::write_movie;
+  t.picture_png = &picture_png;
+  t.make_report = &report::make_report;
+  return t;
+}
+
+}  // namespace
+
+}  // namespace adam::app
+
+extern "C" [[gnu::visibility("default")]] const adam::app::MediaPlugin* adam_media_plugin() {
+  static const adam::app::MediaPlugin table = adam::app::make_table();
+  return &table;
+}

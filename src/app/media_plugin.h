@@ -1,0 +1,51 @@
+#pragma once
+// What the commands need of the media pipeline and of the report, as one table of
+// functions in libadam_media.so. That library holds render, video, media and report, and
+// brings OSMesa (with LLVM), OpenCV (with FFmpeg, GStreamer, ...) and libpng, so adam
+// opens it only when a command draws, films or writes a report (app/plugins.h).
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "core/result.h"
+#include "media/movie.h"
+#include "render/camera.h"
+#include "render/shaders.h"
+#include "report/builder.h"
+#include "robot/robot.h"
+#include "sim/trajectory.h"
+
+namespace adam::app {
+
+inline constexpr char kMediaPluginFile[] = "libadam_media.so";
+inline constexpr char kMediaPluginEntry[] = "adam_media_plugin";
+
+/// A picture of a robot at rest, as `adam render` draws it.
+struct PictureRequest {
+  int width = 640;   ///< px
+  int height = 480;  ///< px
+  render::CameraMode camera = render::CameraMode::chase;
+  const render::ShaderSources* shaders = nullptr;  ///< nullptr: the built-in shaders
+};
+
+struct MediaPlugin {
+  std::size_t size = sizeof(MediaPlugin);  ///< bytes; a library of another build may differ
+  const char* version = nullptr;           ///< core::version() of the library
+  /// media::load_shaders: the files of `dir`, or the built-in set when it is empty.
+  core::Result<render::ShaderSources> (*load_shaders)(const std::string& dir) = nullptr;
+  /// media::stills_every
+  std::vector<double> (*stills_every)(double every, double duration) = nullptr;
+  /// media::write_movie
+  core::Result<media::Movie> (*write_movie)(const robot::Robot& robot, const sim::Trajectory& trajectory,
+                                            const std::string& path, const media::MovieOptions& options) = nullptr;
+  /// The PNG bytes of `robot` at rest.
+  core::Result<std::string> (*picture_png)(const robot::Robot& robot, const PictureRequest& request) = nullptr;
+  /// report::make_report
+  core::Result<report::MadeReport> (*make_report)(const std::string& run_dir) = nullptr;
+};
+
+}  // namespace adam::app
+
+/// The library's table, valid while the library stays open.
+extern "C" const adam::app::MediaPlugin* adam_media_plugin();
