@@ -35,9 +35,20 @@ find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc videoio)
 set(ADAM_TEST_LIBS adam_video ${OpenCV_LIBS})
 adam_test(video_tests video/png_test.cpp video/video_writer_test.cpp video/caption_test.cpp)
 
+# the plugins beside the test executables, which open them as adam does (src/app/plugins.h)
+get_property(ADAM_PLUGINS GLOBAL PROPERTY ADAM_PLUGINS)
+set(ADAM_PLUGIN_LINKS "")
+foreach(plugin IN LISTS ADAM_PLUGINS)
+  list(APPEND ADAM_PLUGIN_LINKS COMMAND ${CMAKE_COMMAND} -E create_symlink $<TARGET_FILE:${plugin}>
+       ${CMAKE_CURRENT_BINARY_DIR}/$<TARGET_FILE_NAME:${plugin}>)
+endforeach()
+add_custom_target(adam_test_plugins ALL ${ADAM_PLUGIN_LINKS} VERBATIM)
+add_dependencies(adam_test_plugins ${ADAM_PLUGINS})
+
 # `adam` whose evaluations fail on request, for the fault tests (app/adam_with_faults.cpp)
 add_executable(adam_with_faults app/adam_with_faults.cpp)
 target_link_libraries(adam_with_faults PRIVATE adam_app)
+add_dependencies(adam_with_faults adam_test_plugins)
 
 set(ADAM_TEST_LIBS adam_media adam_script ${OpenCV_LIBS})
 adam_test(media_tests media/scene_test.cpp media/movie_test.cpp)
@@ -45,11 +56,14 @@ adam_test(media_tests media/scene_test.cpp media/movie_test.cpp)
 set(ADAM_TEST_LIBS adam_runs)
 adam_test(runs_tests runs/config_test.cpp runs/saved_robots_test.cpp)
 
-set(ADAM_TEST_LIBS adam_app ${OpenCV_LIBS})
+# the app tests read pictures back with video/png.h; their in-process commands open the
+# plugins beside the test executable
+set(ADAM_TEST_LIBS adam_app adam_media ${OpenCV_LIBS})
 adam_test(app_tests app/cli_test.cpp app/examples_test.cpp app/simulate_test.cpp
   app/fuzz_replay_test.cpp fuzz/checks.cpp layering_test.cpp docs_test.cpp
-  app/render_command_test.cpp app/evolve_test.cpp app/mpi_test.cpp app/faults_test.cpp)
-add_dependencies(app_tests adam adam_with_faults)
+  app/render_command_test.cpp app/evolve_test.cpp app/mpi_test.cpp app/faults_test.cpp
+  app/startup_test.cpp)
+add_dependencies(app_tests adam adam_with_faults adam_test_plugins)
 
 set(ADAM_TEST_LIBS adam_sim adam_script)
 adam_test(sim_tests sim/physics_test.cpp sim/episode_test.cpp sim/controller_test.cpp sim/settings_test.cpp
@@ -64,7 +78,7 @@ if(NOT ADAM_SANITIZE AND NOT ADAM_FUZZ)
   target_link_libraries(bench_sim PRIVATE adam_flags adam_sim adam_script PkgConfig::ODE benchmark::benchmark)
   target_compile_definitions(bench_sim PRIVATE ADAM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   add_executable(bench_render bench/render_bench.cpp)
-  target_link_libraries(bench_render PRIVATE adam_flags adam_app benchmark::benchmark_main)
+  target_link_libraries(bench_render PRIVATE adam_flags adam_app adam_media benchmark::benchmark_main)
   target_include_directories(bench_render PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   target_compile_definitions(bench_render PRIVATE ADAM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   add_executable(bench_video_memory bench/video_memory.cpp)
@@ -94,12 +108,12 @@ add_test(NAME report_run_setup
   COMMAND sh -c "rm -rf \"$1\" && \"$2\" evolve \"$3\" --out \"$1\" -q > \"$1.log\" 2>&1"
           sh ${ADAM_REPORT_RUN} $<TARGET_FILE:adam> ${PROJECT_SOURCE_DIR}/tests/data/report_run.toml)
 set_tests_properties(report_run_setup PROPERTIES FIXTURES_SETUP report_run TIMEOUT 120)
-set(ADAM_TEST_LIBS adam_app LibXml2::LibXml2 ${OpenCV_LIBS})
+set(ADAM_TEST_LIBS adam_app adam_media LibXml2::LibXml2 ${OpenCV_LIBS})
 set(ADAM_TEST_PROPERTIES FIXTURES_REQUIRED report_run)
 adam_test(report_command_tests app/report_command_test.cpp app/report_browser_test.cpp)
 unset(ADAM_TEST_PROPERTIES)
 target_compile_definitions(report_command_tests PRIVATE ADAM_REPORT_RUN="${ADAM_REPORT_RUN}")
-add_dependencies(report_command_tests adam)
+add_dependencies(report_command_tests adam adam_test_plugins)
 
 # the exporters' files are read back by the tools they are for: MuJoCo loads the MJCF,
 # check_urdf the URDF, libxml2 both; Debian's MuJoCo config also names qhull's headers,
