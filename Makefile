@@ -77,7 +77,12 @@ fuzz-build: sanitize-configure
 fuzz: fuzz-build
 	@printf '%s\n' $(FUZZ_TARGETS) | xargs -P $(words $(FUZZ_TARGETS)) -I{} tests/fuzz/run.sh $(FUZZ_BUILD) {} $(FUZZ_SECONDS)
 
+# the start-up benchmark times commands with hyperfine and /usr/bin/time
+BENCH_PACKAGES := hyperfine time
+
 bench: build
+	$(call install_missing,$(BENCH_PACKAGES))
+	tests/bench/startup.sh $(ADAM)
 	$(BUILD)/tests/bench_sim
 	$(BUILD)/tests/bench_render
 	$(BUILD)/tests/bench_video_memory

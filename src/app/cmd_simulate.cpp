@@ -2,10 +2,10 @@
 
 #include "app/commands.h"
 #include "app/image_size.h"
+#include "app/plugins.h"
 #include "core/atomic_file.h"
 #include "core/files.h"
 #include "core/numbers.h"
-#include "app/plugins.h"
 #include "runs/config.h"
 #include "runs/episode_json.h"
 #include "runs/trajectory_csv.h"

@@ -31,11 +31,12 @@ for entry in "${commands[@]}"; do
     *) runs=(--warmup 1 --min-runs 10) ;;
   esac
   # shellcheck disable=SC2086  # the arguments are split on purpose
-  hyperfine -N "${runs[@]}" --export-json "$work/h.json" "$adam $args" >/dev/null 2>&1 || {
+  hyperfine -N "${runs[@]}" --export-csv "$work/h.csv" "$adam $args" >/dev/null 2>&1 || {
     echo "startup.sh: '$adam $args' failed" >&2
     exit 1
   }
-  wall=$(jq -r '.results[0] | "\(.mean * 1000 | . * 10 | round / 10) ± \(.stddev * 1000 | . * 10 | round / 10)"' "$work/h.json")
+  # command,mean,stddev,... in s
+  wall=$(awk -F, 'NR == 2 {printf "%.1f ± %.1f", $2 * 1000, $3 * 1000}' "$work/h.csv")
   # shellcheck disable=SC2086
   /usr/bin/time -f '%M' -o "$work/rss" "$adam" $args >/dev/null 2>&1
   rss=$(awk '{printf "%.1f", $1/1024}' "$work/rss")
