@@ -22,8 +22,8 @@ namespace {
 namespace fs = std::filesystem;
 using namespace adam::testing;
 
-// a build with the sanitizers also maps the libraries their runtime needs
-constexpr std::size_t kFewLibraries = 16;
+// ODE (with libccd), toml++ and the C and C++ runtimes: 8 on Debian 12, sanitized or not
+constexpr std::size_t kFewLibraries = 12;
 
 struct Mapped {
   int code = -1;
@@ -68,7 +68,8 @@ std::string listed(const Mapped& m) {
 }
 
 bool maps_opencv(const Mapped& m) { return maps(m, "libopencv_"); }
-bool maps_osmesa(const Mapped& m) { return maps(m, "libOSMesa") || maps(m, "libLLVM"); }
+bool maps_osmesa(const Mapped& m) { return maps(m, "libOSMesa"); }
+bool maps_llvm(const Mapped& m) { return maps(m, "libLLVM"); }
 bool maps_mpi(const Mapped& m) { return maps(m, "libmpi") || maps(m, "libopen-pal") || maps(m, "libopen-rte"); }
 
 // Open MPI as root, and its own leaks told apart under the sanitizers (as in mpi_test.cpp)
@@ -100,7 +101,7 @@ TEST_F(Startup, ScriptCommandsMapOnlyAFewLibraries) {
     EXPECT_EQ(m.code, not_canonical ? 1 : 0) << m.log;
     EXPECT_FALSE(m.libraries.empty()) << "the loader wrote nothing: is LD_DEBUG ignored?";
     EXPECT_LE(m.libraries.size(), kFewLibraries) << listed(m);
-    EXPECT_FALSE(maps_opencv(m) || maps_osmesa(m) || maps_mpi(m)) << listed(m);
+    EXPECT_FALSE(maps_opencv(m) || maps_osmesa(m) || maps_llvm(m) || maps_mpi(m)) << listed(m);
     EXPECT_FALSE(maps(m, "libadam_")) << listed(m);
   }
 }
@@ -112,7 +113,7 @@ TEST_F(Startup, SimulationWithoutAMovieMapsNoMediaAndNoMpi) {
   EXPECT_LE(m.libraries.size(), kFewLibraries) << listed(m);
   EXPECT_TRUE(maps(m, "libode")) << listed(m);
   EXPECT_FALSE(maps_opencv(m)) << listed(m);
-  EXPECT_FALSE(maps_osmesa(m)) << listed(m);
+  EXPECT_FALSE(maps_osmesa(m) || maps_llvm(m)) << listed(m);
   EXPECT_FALSE(maps_mpi(m)) << listed(m);
 }
 
@@ -142,14 +143,15 @@ TEST_F(Startup, OnlyARunUnderMpiMapsMpi) {
   // the evolution and its worker processes, without the report at the end
   const Mapped plain = run_mapped(tmp, {"evolve", tmp / "tiny.toml", "--out", tmp / "plain", "--quiet", "--no-report"});
   ASSERT_EQ(plain.code, 0) << plain.log;
-  EXPECT_FALSE(maps_mpi(plain) || maps_opencv(plain) || maps_osmesa(plain)) << listed(plain);
+  EXPECT_FALSE(maps_mpi(plain) || maps_opencv(plain) || maps_osmesa(plain) || maps_llvm(plain)) << listed(plain);
   // --mpi without a launcher: a single rank (with the worker processes)
   const Mapped mpi = run_mapped(tmp, {"evolve", tmp / "tiny.toml", "--out", tmp / "mpi", "--quiet", "--no-report", "--mpi"},
                                 mpi_env());
   ASSERT_EQ(mpi.code, 0) << mpi.log;
   EXPECT_TRUE(mpi.libraries.count("libadam_mpi.so")) << listed(mpi);
   EXPECT_TRUE(maps_mpi(mpi)) << listed(mpi);
-  EXPECT_FALSE(maps_opencv(mpi) || maps_osmesa(mpi)) << listed(mpi);
+  // (Open MPI's hwloc may open its OpenCL component, and an LLVM with it: not adam's)
+  EXPECT_FALSE(maps_opencv(mpi) || maps_osmesa(mpi) || mpi.libraries.count("libadam_media.so")) << listed(mpi);
   EXPECT_EQ(differences(comparable_files(tmp / "mpi"), comparable_files(tmp / "plain")), "");
 }
 
