@@ -3,13 +3,11 @@
 #include "app/commands.h"
 #include "app/image_size.h"
 #include "app/outputs.h"
+#include "app/plugins.h"
 #include "core/atomic_file.h"
 #include "core/files.h"
 #include "core/limits.h"
-#include "media/shader_files.h"
-#include "media/still.h"
 #include "script/script.h"
-#include "video/png.h"
 
 namespace adam::app {
 
@@ -34,27 +32,18 @@ int run_render(const RenderOptions& options, std::ostream& out, std::ostream& er
     err << core::format_all(loaded.diagnostics());
     return kExitInvalid;
   }
-  const auto shaders = media::load_shaders(options.shaders);
+  // drawing needs the media library (app/plugins.h), opened once the robot is known good
+  const auto media = media_plugin();
+  if (!media) {
+    err << core::format_all(media.diagnostics());
+    return kExitInvalid;
+  }
+  const auto shaders = (*media)->load_shaders(options.shaders);
   if (!shaders) {
     err << core::format_all(shaders.diagnostics());
     return kExitInvalid;
   }
-  render::RendererDef def;
-  def.width = size->width;
-  def.height = size->height;
-  auto renderer = render::Renderer::create(def, *shaders);
-  if (!renderer) {
-    err << core::format_all(renderer.diagnostics());
-    return kExitInvalid;
-  }
-  render::CameraDef camera;
-  camera.mode = mode.value_or(render::CameraMode::chase);
-  const auto image = media::render_still(renderer.value(), loaded->robot, camera);
-  if (!image) {
-    err << core::format_all(image.diagnostics());
-    return kExitInvalid;
-  }
-  const auto png = video::encode_png(*image);
+  const auto png = (*media)->picture_png(loaded->robot, {size->width, size->height, mode.value_or(render::CameraMode::chase), &shaders.value()});
   if (!png) {
     err << core::format_all(png.diagnostics());
     return kExitInvalid;

@@ -1,4 +1,5 @@
-// adam report RUN_DIR: the HTML report of a run (report/builder.h makes it).
+// adam report RUN_DIR: the HTML report of a run (report/builder.h makes it, in the media
+// library: app/plugins.h).
 
 #include <chrono>
 #include <filesystem>
@@ -6,15 +7,21 @@
 
 #include "app/commands.h"
 #include "app/interrupt.h"
+#include "app/plugins.h"
 #include "core/numbers.h"
-#include "report/builder.h"
 #include "runs/run_lock.h"
 
 namespace adam::app {
 
 int write_report(const std::string& dir, std::ostream& out, std::ostream& err) {
   const auto start = std::chrono::steady_clock::now();
-  const auto made = report::make_report(dir);
+  const auto media = media_plugin();
+  if (!media) {
+    err << core::format_all(media.diagnostics()) << "adam: no report was written; the run folder " << dir
+        << " is as it was\n";
+    return kExitInvalid;
+  }
+  const auto made = (*media)->make_report(dir);
   if (!made) {
     err << core::format_all(made.diagnostics()) << "adam: no report was written; the run folder " << dir
         << " is as it was (try again with: adam report " << dir << ")\n";

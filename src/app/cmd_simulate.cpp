@@ -4,12 +4,11 @@
 #include "app/image_size.h"
 #include "app/interrupt.h"
 #include "app/outputs.h"
+#include "app/plugins.h"
 #include "core/atomic_file.h"
 #include "core/files.h"
 #include "core/limits.h"
 #include "core/numbers.h"
-#include "media/movie.h"
-#include "media/shader_files.h"
 #include "runs/config.h"
 #include "runs/episode_json.h"
 #include "runs/trajectory_csv.h"
@@ -57,14 +56,19 @@ int run_simulate(const SimulateOptions& options, std::ostream& out, std::ostream
   if (!text) return fail(err, text.diagnostics());
   const auto loaded = script::load(*text, core::display_name(options.robot), {settings.cube_size, settings.cube_mass});
   if (!loaded) return fail(err, loaded.diagnostics());
-  // a movie's inputs are checked before the simulation runs
+  // a movie's inputs are checked before the simulation runs; only a movie opens the media
+  // library (app/plugins.h)
   media::MovieOptions movie;
   render::ShaderSources shaders;
+  const MediaPlugin* media = nullptr;
   if (!options.video.empty()) {
     const auto size = parse_image_size(options.size, true);
     const auto camera = render::camera_mode_from_name(options.camera);
     if (!size) return fail(err, size.diagnostics(), kExitUsage);
-    auto loaded_shaders = media::load_shaders(options.shaders);
+    const auto opened = media_plugin();
+    if (!opened) return fail(err, opened.diagnostics());
+    media = *opened;
+    auto loaded_shaders = media->load_shaders(options.shaders);
     if (!loaded_shaders) return fail(err, loaded_shaders.diagnostics());
     shaders = std::move(loaded_shaders).value();
     movie = {size->width, size->height, options.fps, camera.value_or(render::CameraMode::chase), options.frames, {},
@@ -91,9 +95,9 @@ int run_simulate(const SimulateOptions& options, std::ostream& out, std::ostream
   if (!options.video.empty()) {
     // the stills span the movie, which lasts as long as the recording
     if (!options.frames.empty())
-      movie.still_times = media::stills_every(options.frame_every,
+      movie.still_times = media->stills_every(options.frame_every,
                                               static_cast<double>(trajectory.frames.size()) / trajectory.fps);
-    const auto made = media::write_movie(loaded->robot, trajectory, options.video, movie);
+    const auto made = media->write_movie(loaded->robot, trajectory, options.video, movie);
     if (InterruptGuard::interrupted()) {
       err << core::format_all(made.diagnostics());
       return stopped();

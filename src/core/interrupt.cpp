@@ -11,36 +11,48 @@ namespace adam::core {
 
 namespace {
 
-volatile std::sig_atomic_t g_signal = 0;
-
 // a fixed table, so that the signal handler needs no allocation or lock
 constexpr int kSlots = 64;
 constexpr std::size_t kPathBytes = 4096;
 enum SlotState : int { kFree = 0, kFilling = 1, kReady = 2 };
-std::array<std::atomic<int>, kSlots> g_state{};
-std::array<std::array<char, kPathBytes>, kSlots> g_paths{};
 
 }  // namespace
 
-bool interrupted() { return g_signal != 0; }
-int interrupt_signal() { return g_signal; }
-void raise_interrupt(int signal_number) { g_signal = signal_number; }
-void clear_interrupt() { g_signal = 0; }
+struct InterruptState {
+  volatile std::sig_atomic_t signal = 0;
+  std::array<std::atomic<int>, kSlots> state{};
+  std::array<std::array<char, kPathBytes>, kSlots> paths{};
+};
+
+namespace {
+
+InterruptState g_own;
+InterruptState* g = &g_own;
+
+}  // namespace
+
+InterruptState* interrupt_state() { return g; }
+void use_interrupt_state(InterruptState* host) { g = host ? host : &g_own; }
+
+bool interrupted() { return g->signal != 0; }
+int interrupt_signal() { return g->signal; }
+void raise_interrupt(int signal_number) { g->signal = signal_number; }
+void clear_interrupt() { g->signal = 0; }
 
 TempFileMark::TempFileMark(const std::string& path) {
   if (path.size() >= kPathBytes) return;
   for (int i = 0; i < kSlots; ++i) {
     int expected = kFree;
-    if (!g_state[static_cast<std::size_t>(i)].compare_exchange_strong(expected, kFilling)) continue;
-    std::memcpy(g_paths[static_cast<std::size_t>(i)].data(), path.c_str(), path.size() + 1);
-    g_state[static_cast<std::size_t>(i)].store(kReady);
+    if (!g->state[static_cast<std::size_t>(i)].compare_exchange_strong(expected, kFilling)) continue;
+    std::memcpy(g->paths[static_cast<std::size_t>(i)].data(), path.c_str(), path.size() + 1);
+    g->state[static_cast<std::size_t>(i)].store(kReady);
     m_slot = i;
     return;
   }
 }
 
 TempFileMark::~TempFileMark() {
-  if (m_slot >= 0) g_state[static_cast<std::size_t>(m_slot)].store(kFree);
+  if (m_slot >= 0) g->state[static_cast<std::size_t>(m_slot)].store(kFree);
 }
 
 TempFileMark::TempFileMark(TempFileMark&& other) noexcept : m_slot(other.m_slot) { other.m_slot = -1; }
@@ -48,7 +60,7 @@ TempFileMark::TempFileMark(TempFileMark&& other) noexcept : m_slot(other.m_slot)
 int remove_registered_temp_files() {
   int removed = 0;
   for (std::size_t i = 0; i < static_cast<std::size_t>(kSlots); ++i)
-    if (g_state[i].load() == kReady && ::unlink(g_paths[i].data()) == 0) ++removed;
+    if (g->state[i].load() == kReady && ::unlink(g->paths[i].data()) == 0) ++removed;
   return removed;
 }
 

@@ -5,11 +5,19 @@
 // second signal, which ends the process at once, can still remove them.
 //
 // NOTE: the flag and the registry are process-wide and async-signal-safe; a process has
-// one of each.
+// one of each. A plugin (a shared library with its own copy of core) is handed its host's
+// with use_interrupt_state, so that both see the same.
 
 #include <string>
 
 namespace adam::core {
+
+/// The flag and the registry of this copy of core (opaque).
+struct InterruptState;
+/// The state this copy of core uses: its own, or the one given to use_interrupt_state.
+InterruptState* interrupt_state();
+/// Uses `host` (another copy's interrupt_state()) from now on; call before any other use.
+void use_interrupt_state(InterruptState* host);
 
 /// Whether SIGINT or SIGTERM asked the process to stop.
 bool interrupted();
