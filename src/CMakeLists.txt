@@ -3,6 +3,7 @@
 include(${CMAKE_CURRENT_SOURCE_DIR}/embed.cmake)
 
 add_subdirectory(core)
+add_subdirectory(stats)
 add_subdirectory(robot)
 add_subdirectory(script)
 add_subdirectory(sim)
