@@ -46,7 +46,8 @@ set(ADAM_TEST_LIBS adam_media adam_script ${OpenCV_LIBS})
 adam_test(media_tests media/scene_test.cpp media/movie_test.cpp)
 
 set(ADAM_TEST_LIBS adam_runs)
-adam_test(runs_tests runs/config_test.cpp runs/saved_robots_test.cpp)
+adam_test(runs_tests runs/config_test.cpp runs/saved_robots_test.cpp runs/experiment_test.cpp
+  runs/summary_runs_test.cpp)
 
 set(ADAM_TEST_LIBS adam_app ${OpenCV_LIBS})
 adam_test(app_tests app/cli_test.cpp app/examples_test.cpp app/simulate_test.cpp

@@ -1,10 +1,16 @@
 # runs on disk and the files Adam reads and writes: config files (TOML), run folders and
-# their records (JSON, CSV), saved robots, trajectories, and the baselines compiled in
+# their records (JSON, CSV), runs in progress, experiments and their folders and summary
+# tables, saved robots, trajectories, and the baselines compiled in
 add_library(adam_runs STATIC
+  detail/config_reader.cpp
   config.cpp
   run_files.cpp
   run_record.cpp
   run_folder.cpp
+  run_session.cpp
+  experiment.cpp
+  experiment_folder.cpp
+  summary_runs.cpp
   saved_robots.cpp
   baselines.cpp
   sim_evaluator.cpp

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "core/result.h"
 #include "evo/config.h"
@@ -28,5 +29,21 @@ core::Result<RunConfig> load_config(const std::string& path);
 
 /// The config as TOML with every key written out (defaults included).
 std::string write_config(const RunConfig& config);
+
+/// One key of a config, named as its file names it, and its value.
+struct ConfigValue {
+  std::string key;  ///< "evolution.mutation.kind_rate", "simulation.dt"
+  double value = 0.0;
+  bool integer = false;
+};
+
+/// Every key of `config` but the seed: the evolution's fields, then the simulation's.
+std::vector<ConfigValue> config_values(const RunConfig& config);
+
+/// The keys, seed aside, whose values differ between `a` and `b`, in that order.
+std::vector<std::string> differing_keys(const RunConfig& a, const RunConfig& b);
+
+/// A value as TOML writes it: a whole number without a fraction, any other with one.
+std::string toml_number(double value, bool integer);
 
 }  // namespace adam::runs

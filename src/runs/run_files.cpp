@@ -17,4 +17,8 @@ std::string fame_file(int rank, std::uint64_t id) {
          zero_padded(id, 6) + ".adam";
 }
 
+std::string experiment_run(const std::string& variant_folder, std::uint64_t seed) {
+  return std::string(kRunsDir) + "/" + variant_folder + "/seed-" + std::to_string(seed);
+}
+
 }  // namespace adam::runs
