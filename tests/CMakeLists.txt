@@ -89,7 +89,7 @@ adam_test(farm_tests farm/process_pool_test.cpp)
 find_package(LibXml2 REQUIRED)
 set(ADAM_TEST_LIBS adam_report LibXml2::LibXml2)
 adam_test(report_tests report/ticks_test.cpp report/format_test.cpp report/lineage_test.cpp report/plot_test.cpp
-  report/page_test.cpp)
+  report/page_test.cpp report/summary_test.cpp)
 
 # `adam report` on a real run, made once by the report_run fixture: a small evolution
 # whose last step writes the report; the browser tests open it in headless Chromium

@@ -17,6 +17,7 @@ namespace fs = std::filesystem;
 // what each subsystem includes directly, and nothing more
 const std::map<std::string, std::set<std::string>> kAllowed = {
     {"core", {}},
+    {"stats", {"core"}},
     {"robot", {"core"}},
     {"script", {"robot", "core"}},
     {"sim", {"robot", "core"}},
@@ -27,7 +28,7 @@ const std::map<std::string, std::set<std::string>> kAllowed = {
     {"media", {"render", "video", "sim", "robot", "core"}},
     {"runs", {"script", "sim", "evo", "robot", "core"}},
     {"interop", {"sim", "robot", "core"}},
-    {"report", {"runs", "media", "sim", "evo", "robot", "core"}},
+    {"report", {"runs", "media", "stats", "sim", "evo", "robot", "core"}},
     {"app", {"report", "runs", "media", "interop", "farm", "render", "video", "script", "sim", "evo", "robot", "core"}},
 };
 
@@ -35,7 +36,7 @@ const std::map<std::string, std::set<std::string>> kAllowed = {
 const std::map<std::string, std::string> kOwner = {
     {"Eigen/", "core"},  {"ode/", "sim"},       {"mpi.h", "farm"},      {"GL/", "render"},
     {"opencv2/", "video"}, {"png.h", "video"},  {"toml++/", "runs"},    {"nlohmann/", "runs"},
-    {"kainjow/", "report"}, {"CLI/", "app"},
+    {"kainjow/", "report"}, {"CLI/", "app"},     {"boost/", "stats"},
 };
 
 struct Include {
@@ -103,7 +104,7 @@ TEST(Layering, IncludesFollowTheDependencyDirection) {
 
 TEST(Layering, TheTableHasNoCycles) {
   // each subsystem may include only subsystems listed before it
-  std::vector<std::string> order = {"core", "robot", "script", "sim", "evo", "farm", "render",
+  std::vector<std::string> order = {"core", "stats", "robot", "script", "sim", "evo", "farm", "render",
                                     "video", "media", "runs", "interop", "report", "app"};
   ASSERT_EQ(order.size(), kAllowed.size());
   for (std::size_t i = 0; i < order.size(); ++i)

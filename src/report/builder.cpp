@@ -7,6 +7,7 @@
 #include "core/version.h"
 #include "media/film.h"
 #include "media/still.h"
+#include "report/format.h"
 #include "report/lineage.h"
 #include "report/page.h"
 #include "report/path_plot.h"
@@ -23,15 +24,6 @@ namespace adam::report {
 
 namespace {
 
-// "host · 2 CPUs · Linux 6.1 x86_64", from run.json
-std::string machine_text(const core::Machine& m) {
-  if (m.hostname.empty() && m.cpus == 0 && m.system.empty()) return "unknown";
-  std::string out = m.hostname.empty() ? "unknown host" : m.hostname;
-  if (m.cpus > 0) out += " \u00b7 " + std::to_string(m.cpus) + " CPUs";
-  if (!m.system.empty()) out += " \u00b7 " + m.system;
-  return out;
-}
-
 // what run.json and the state say of the run
 RunFacts run_facts(const runs::RunFolder& f) {
   const auto& state = f.run->state();
@@ -41,7 +33,7 @@ RunFacts run_facts(const runs::RunFolder& f) {
   x.seed = state.seed;
   x.config_text = f.config_text;
   x.version = f.record.version;
-  x.machine = machine_text(f.record.machine);
+  x.machine = format_machine(f.record.machine);
   x.started = clock.started;
   x.ended = clock.ended;
   x.wall_seconds = clock.wall_seconds;

@@ -35,4 +35,12 @@ std::string format_utc(const std::string& iso) {
   return iso.substr(0, 10) + " " + iso.substr(11, 8) + " UTC";
 }
 
+std::string format_machine(const core::Machine& m) {
+  if (m.hostname.empty() && m.cpus == 0 && m.system.empty()) return "unknown";
+  std::string out = m.hostname.empty() ? "unknown host" : m.hostname;
+  if (m.cpus > 0) out += " \u00b7 " + std::to_string(m.cpus) + " CPUs";
+  if (!m.system.empty()) out += " \u00b7 " + m.system;
+  return out;
+}
+
 }  // namespace adam::report

@@ -5,6 +5,8 @@
 #include <cstdint>
 #include <string>
 
+#include "core/machine.h"
+
 namespace adam::report {
 
 /// "0.42 s", "11.7 s", "3 min 12 s", "2 h 05 min".
@@ -19,5 +21,9 @@ std::string format_measure(double value, int decimals, const std::string& unit);
 
 /// "2026-12-12T10:20:25Z" as "2026-12-12 10:20:25 UTC"; other text as it is.
 std::string format_utc(const std::string& iso);
+
+/// "host · 2 CPUs · Linux 6.1 x86_64", as run.json records the machine; "unknown" when it
+/// says nothing.
+std::string format_machine(const core::Machine& machine);
 
 }  // namespace adam::report

@@ -71,6 +71,15 @@ std::string draw_line_chart(const LineChart& chart) {
       yr.add(s.y[i]);
     }
   }
+  for (const auto& b : chart.bands) {
+    const std::size_t n = std::min({b.x.size(), b.lo.size(), b.hi.size()});
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!std::isfinite(b.lo[i]) || !std::isfinite(b.hi[i])) continue;
+      xr.add(b.x[i]);
+      yr.add(b.lo[i]);
+      yr.add(b.hi[i]);
+    }
+  }
   for (const auto& r : chart.references) yr.add(r.y);
   if (xr.empty()) xr = {0.0, 1.0};
   if (yr.empty()) yr = {0.0, 1.0};
@@ -95,7 +104,18 @@ std::string draw_line_chart(const LineChart& chart) {
   svg.text(kLeft + pw / 2.0, chart.height - 10.0, chart.x_label, {12.5, Anchor::middle, kLabel});
   svg.text(18.0, kTop + ph / 2.0, chart.y_label, {12.5, Anchor::middle, kLabel, false, -90.0});
 
-  // 3. references under the data, then the series
+  // 3. bands and references under the data, then the series
+  for (const auto& b : chart.bands) {
+    std::vector<Point> upper, lower;
+    const std::size_t n = std::min({b.x.size(), b.lo.size(), b.hi.size()});
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!std::isfinite(b.lo[i]) || !std::isfinite(b.hi[i]) || !std::isfinite(b.x[i])) continue;
+      upper.push_back({px(b.x[i]), py(b.hi[i])});
+      lower.push_back({px(b.x[i]), py(b.lo[i])});
+    }
+    upper.insert(upper.end(), lower.rbegin(), lower.rend());
+    svg.polygon(upper, b.colour, b.opacity, "band", b.label);
+  }
   for (const auto& r : chart.references)
     svg.line(kLeft, py(r.y), kLeft + pw, py(r.y), {r.colour, 1.5, r.dash});
   for (const auto& s : chart.series) {

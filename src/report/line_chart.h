@@ -18,6 +18,16 @@ struct Series {
   bool step = false;            ///< draw as steps (a value holds until the next x)
 };
 
+/// A shaded band between two curves, e.g. a confidence interval about a series.
+struct Band {
+  std::string label;            ///< what it is, for its data-label ("95 % interval of the mean")
+  std::vector<double> x;        ///< (npoint)
+  std::vector<double> lo;       ///< (npoint); points where either bound is not finite are left out
+  std::vector<double> hi;       ///< (npoint)
+  std::string colour = "#1f4e9c";
+  double opacity = 0.18;        ///< of its fill, in [0, 1]
+};
+
 /// A horizontal line across the plot at `y`.
 struct Reference {
   std::string label;
@@ -31,6 +41,7 @@ struct LineChart {
   std::string x_label;          ///< with its unit, e.g. "iteration"
   std::string y_label;          ///< with its unit, e.g. "distance (m)"
   std::vector<Series> series;
+  std::vector<Band> bands;      ///< drawn under the series; not in the legend
   std::vector<Reference> references;
   int width = 760;              ///< px
   int height = 340;             ///< px
@@ -40,7 +51,8 @@ struct LineChart {
 };
 
 /// The chart as a standalone SVG document. Every data point of a series is a vertex of
-/// one polyline of class "series".
+/// one polyline of class "series"; each band is one polygon of class "band", along its
+/// upper bound and back along its lower one.
 std::string draw_line_chart(const LineChart& chart);
 
 }  // namespace adam::report

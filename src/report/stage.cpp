@@ -11,25 +11,38 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr const char* kStageDir = ".report-partial";
-constexpr const char* kOldDir = ".report-old";
-
 core::Diagnostic fail(const std::string& path, const std::string& what) { return core::error_at(path, 0, 0, what); }
+
+// "out/x/summary/" as "out/x/summary"
+fs::path without_slash(const fs::path& dir) {
+  const fs::path clean = dir.lexically_normal();
+  return clean.filename().empty() ? clean.parent_path() : clean;
+}
+
+// the folder's stage, and the place its previous version waits while the stage replaces it
+fs::path beside(const fs::path& dir, const char* what) {
+  const fs::path last = without_slash(dir);
+  return last.parent_path() / ("." + last.filename().string() + what);
+}
 
 }  // namespace
 
 core::Result<ReportStage> ReportStage::open(const std::string& run_dir) {
-  const std::string stage = (fs::path(run_dir) / kStageDir).string();
+  return open_folder((fs::path(run_dir) / runs::kReportDir).string());
+}
+
+core::Result<ReportStage> ReportStage::open_folder(const std::string& dir) {
+  const std::string stage = beside(dir, "-partial").string();
   std::error_code ec;
   fs::remove_all(stage, ec);  // left by a report that was interrupted
   if (ec) return fail(stage, "cannot remove the unfinished report: " + ec.message());
   fs::create_directories(stage, ec);
   if (ec) return fail(stage, "cannot create the report's folder: " + ec.message());
-  return ReportStage(run_dir, stage);
+  return ReportStage(dir, stage);
 }
 
 ReportStage::ReportStage(ReportStage&& other) noexcept
-    : m_run_dir(std::move(other.m_run_dir)), m_stage(std::move(other.m_stage)) {
+    : m_final(std::move(other.m_final)), m_stage(std::move(other.m_stage)) {
   other.m_stage.clear();
 }
 
@@ -54,8 +67,8 @@ core::Result<bool> ReportStage::write(const std::string& relative, const std::st
 }
 
 core::Result<std::string> ReportStage::commit() {
-  const fs::path final_dir = fs::path(m_run_dir) / runs::kReportDir;
-  const fs::path old_dir = fs::path(m_run_dir) / kOldDir;
+  const fs::path final_dir = without_slash(m_final);
+  const fs::path old_dir = beside(m_final, "-old");
   std::error_code ec;
   fs::remove_all(old_dir, ec);
   if (fs::exists(final_dir, ec)) {

@@ -72,8 +72,11 @@ std::string svg_number(double value) {
 
 Svg::Svg(int width, int height, std::string_view title) : m_width(width), m_height(height), m_title(title) {}
 
-void Svg::rect(double x, double y, double w, double h, std::string_view fill, const Stroke* stroke) {
-  m_body += "<rect x=\"" + svg_number(x) + "\" y=\"" + svg_number(y) + "\" width=\"" + svg_number(w) +
+void Svg::rect(double x, double y, double w, double h, std::string_view fill, const Stroke* stroke,
+               std::string_view kind, std::string_view label) {
+  m_body += "<rect";
+  if (!kind.empty()) m_body += " class=\"" + escape_xml(kind) + "\" data-label=\"" + escape_xml(label) + "\"";
+  m_body += " x=\"" + svg_number(x) + "\" y=\"" + svg_number(y) + "\" width=\"" + svg_number(w) +
             "\" height=\"" + svg_number(h) + "\" fill=\"" + escape_xml(fill) + "\"" +
             (stroke ? stroke_attributes(*stroke) : std::string()) + "/>\n";
 }
@@ -95,9 +98,23 @@ void Svg::polyline(const std::vector<Point>& points, const Stroke& stroke, std::
             " stroke-linejoin=\"round\" stroke-linecap=\"round\"/>\n";
 }
 
-void Svg::circle(double cx, double cy, double r, std::string_view fill, const Stroke* stroke) {
-  m_body += "<circle cx=\"" + svg_number(cx) + "\" cy=\"" + svg_number(cy) + "\" r=\"" + svg_number(r) +
-            "\" fill=\"" + escape_xml(fill) + "\"" + (stroke ? stroke_attributes(*stroke) : std::string()) + "/>\n";
+void Svg::polygon(const std::vector<Point>& points, std::string_view fill, double opacity, std::string_view kind,
+                  std::string_view label) {
+  std::string coords;
+  for (const auto& p : points) {
+    if (!coords.empty()) coords += ' ';
+    coords += svg_number(p.x) + "," + svg_number(p.y);
+  }
+  m_body += "<polygon class=\"" + escape_xml(kind) + "\" data-label=\"" + escape_xml(label) + "\" points=\"" + coords +
+            "\" fill=\"" + escape_xml(fill) + "\" fill-opacity=\"" + svg_number(opacity) + "\" stroke=\"none\"/>\n";
+}
+
+void Svg::circle(double cx, double cy, double r, std::string_view fill, const Stroke* stroke, std::string_view kind,
+                 std::string_view label) {
+  m_body += "<circle";
+  if (!kind.empty()) m_body += " class=\"" + escape_xml(kind) + "\" data-label=\"" + escape_xml(label) + "\"";
+  m_body += " cx=\"" + svg_number(cx) + "\" cy=\"" + svg_number(cy) + "\" r=\"" + svg_number(r) + "\" fill=\"" +
+            escape_xml(fill) + "\"" + (stroke ? stroke_attributes(*stroke) : std::string()) + "/>\n";
 }
 
 void Svg::text(double x, double y, std::string_view text, const TextStyle& style) {

@@ -44,13 +44,21 @@ class Svg {
  public:
   Svg(int width, int height, std::string_view title);
 
-  void rect(double x, double y, double w, double h, std::string_view fill, const Stroke* stroke = nullptr);
+  /// A rectangle; a non-empty `kind` becomes its class and `label` its data-label.
+  void rect(double x, double y, double w, double h, std::string_view fill, const Stroke* stroke = nullptr,
+            std::string_view kind = {}, std::string_view label = {});
   void line(double x1, double y1, double x2, double y2, const Stroke& stroke);
   /// A polyline through `points`; `kind` becomes its class (e.g. "series"), `label` a
   /// data-label attribute that names the data it draws.
   void polyline(const std::vector<Point>& points, const Stroke& stroke, std::string_view kind,
                 std::string_view label);
-  void circle(double cx, double cy, double r, std::string_view fill, const Stroke* stroke = nullptr);
+  /// A circle; a non-empty `kind` becomes its class and `label` its data-label.
+  void circle(double cx, double cy, double r, std::string_view fill, const Stroke* stroke = nullptr,
+              std::string_view kind = {}, std::string_view label = {});
+  /// A filled polygon through `points`, `opacity` in [0, 1]; `kind` becomes its class
+  /// and `label` its data-label, as for polyline.
+  void polygon(const std::vector<Point>& points, std::string_view fill, double opacity, std::string_view kind,
+               std::string_view label);
   void text(double x, double y, std::string_view text, const TextStyle& style);
 
   /// The finished document.
