@@ -105,6 +105,11 @@ unset(ADAM_TEST_PROPERTIES)
 target_compile_definitions(report_command_tests PRIVATE ADAM_REPORT_RUN="${ADAM_REPORT_RUN}")
 add_dependencies(report_command_tests adam)
 
+# `adam experiment` and `adam summary` as the user runs them, the summary in headless Chromium
+set(ADAM_TEST_LIBS adam_app LibXml2::LibXml2 ${OpenCV_LIBS})
+adam_test(experiment_tests app/experiment_test.cpp app/summary_browser_test.cpp)
+add_dependencies(experiment_tests adam)
+
 # the exporters' files are read back by the tools they are for: MuJoCo loads the MJCF,
 # check_urdf the URDF, libxml2 both; Debian's MuJoCo config also names qhull's headers,
 # which MuJoCo's own headers never include, so only the folders that exist are kept

@@ -9,6 +9,9 @@ add_library(adam_app STATIC
   cmd_render.cpp
   cmd_report.cpp
   cmd_export.cpp
+  cmd_experiment.cpp
+  cmd_summary.cpp
+  evaluation.cpp
   image_size.cpp
   interrupt.cpp
   progress.cpp)

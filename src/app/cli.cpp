@@ -42,6 +42,32 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
                     "Evaluate on MPI ranks (rank 0 runs the evolution); automatic under mpirun or srun");
   resume->excludes("config")->excludes("--out");
 
+  ExperimentOptions experiment;
+  experiment.evaluator = evolve.evaluator;
+  auto* exp_cmd = app.add_subcommand(
+      "experiment", "Run every variant and seed of an experiment file into one folder; write the summary");
+  exp_cmd->add_option("file", experiment.file, "Experiment file (TOML): name, seeds, base, [[variant]]");
+  exp_cmd->add_option("--out", experiment.out, "Experiment folder (default out/<experiment name>); must be empty or new");
+  auto* exp_resume =
+      exp_cmd->add_option("--resume", experiment.resume, "Finish the experiment in this folder: missing and stopped runs");
+  exp_cmd->add_option("--workers", experiment.workers, "Evaluation processes (default: the base config's; 0 = one per core)")
+      ->check(CLI::Range(0, 256));
+  exp_cmd->add_flag("-q,--quiet", experiment.quiet, "No progress output");
+  exp_cmd->add_flag("--no-report", experiment.no_report, "No report per run (the summary draws its own stills)");
+  exp_cmd->add_flag("--mpi", experiment.mpi,
+                    "Evaluate on MPI ranks (rank 0 runs the experiment); automatic under mpirun or srun");
+  exp_resume->excludes("file")->excludes("--out");
+  exp_cmd->callback([&] {
+    if (experiment.file.empty() && experiment.resume.empty())
+      throw CLI::RequiredError("an experiment file, or --resume DIR");
+  });
+
+  SummaryOptions summary;
+  auto* summary_cmd = app.add_subcommand("summary", "Write the HTML summary of an experiment's runs, or of run folders");
+  summary_cmd->add_option("dirs", summary.dirs, "Experiment folders and run folders (runs grouped by variant)")->required();
+  summary_cmd->add_option("--out", summary.out,
+                          "Folder of the summary (default DIR/summary of the first experiment, else out/summary)");
+
   RenderOptions render;
   auto* render_cmd = app.add_subcommand("render", "Draw a robot at rest into a PNG picture");
   add_render_options(*render_cmd, render);
@@ -69,6 +95,8 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
   if (fmt_cmd->parsed()) return run_fmt(fmt, out, err);
   if (sim_cmd->parsed()) return run_simulate(simulate, out, err);
   if (evo_cmd->parsed()) return run_evolve(evolve, out, err);
+  if (exp_cmd->parsed()) return run_experiment(experiment, out, err);
+  if (summary_cmd->parsed()) return run_summary(summary, out, err);
   if (render_cmd->parsed()) return run_render(render, out, err);
   if (report_cmd->parsed()) return run_report(report, out, err);
   if (export_cmd->parsed()) return run_export(export_options, out, err);

@@ -1,22 +1,16 @@
 #include <unistd.h>
 
-#include <chrono>
-#include <csignal>
 #include <filesystem>
 #include <optional>
 #include <ostream>
 
 #include "app/commands.h"
+#include "app/evaluation.h"
 #include "app/interrupt.h"
 #include "app/progress.h"
-#include "core/machine.h"
 #include "core/numbers.h"
-#include "farm/mpi_evaluator.h"
-#include "farm/process_pool.h"
-#include "runs/baselines.h"
 #include "runs/config.h"
-#include "runs/run_folder.h"
-#include "runs/sim_evaluator.h"
+#include "runs/run_session.h"
 
 namespace adam::app {
 
@@ -24,72 +18,19 @@ namespace fs = std::filesystem;
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
-
-// a new run's folder and config, or the run in --resume's folder
-struct Setup {
-  std::string dir;
-  runs::RunConfig config;
-  std::optional<evo::Evolution> run;  ///< restored state; empty for a new run
-  runs::RunRecord record;
-  bool fresh = true;  ///< no baselines measured yet
-};
-
 int fail(std::ostream& err, const core::Diagnostics& d) {
   err << core::format_all(d);
   return kExitInvalid;
 }
 
-core::Result<Setup> new_run(const EvolveOptions& o) {
-  Setup s;
+// a new run's folder and config, or the run in --resume's folder
+core::Result<runs::RunSession> setup_run(const EvolveOptions& o) {
+  if (!o.resume.empty()) return runs::RunSession::resume(o.resume, fs::path(o.resume).filename().string());
   auto config = runs::load_config(o.config);
   if (!config) return config.diagnostics();
-  s.config = *config;
-  s.record.config_name = o.config.empty() ? "default" : fs::path(o.config).stem().string();
-  s.dir = o.out.empty() ? "out/" + s.record.config_name + "-" + std::to_string(s.config.seed) : o.out;
-  if (auto c = runs::create_run_folder(s.dir, s.config); !c) return c.diagnostics();
-  s.record.clock.started = core::utc_now();
-  return s;
-}
-
-core::Result<Setup> resumed_run(const EvolveOptions& o) {
-  runs::remove_stale_temp_files(o.resume);
-  auto folder = runs::read_run_folder(o.resume, runs::Need::config);
-  if (!folder) return folder.diagnostics();
-  Setup s;
-  s.dir = o.resume;
-  s.config = folder->config;
-  if (folder->run) {
-    s.run = std::move(folder->run);
-    s.record = folder->record;
-    ++s.record.clock.sessions;
-    s.fresh = false;
-  } else {
-    // stopped before its first checkpoint: start over
-    s.record.config_name = fs::path(s.dir).filename().string();
-    s.record.clock.started = core::utc_now();
-  }
-  return s;
-}
-
-core::Result<Setup> setup_run(const EvolveOptions& options) {
-  return options.resume.empty() ? new_run(options) : resumed_run(options);
-}
-
-evo::EvaluateOne evaluator_for(const EvolveOptions& options, const sim::Settings& settings) {
-  return options.evaluator ? options.evaluator(settings) : runs::sim_evaluator(settings);
-}
-
-// the baselines under the run's settings, and how they read in the progress line
-core::Result<bool> measure_baselines(Setup& s, evo::Evaluator& pool) {
-  auto baselines = runs::load_baselines(s.config.evolution.geometry);
-  if (!baselines) return baselines.diagnostics();
-  std::vector<robot::Robot> robots;
-  for (const auto& b : *baselines) robots.push_back(b.robot);
-  const auto results = pool.evaluate(robots);
-  for (std::size_t i = 0; i < results.size(); ++i)
-    s.record.baselines.push_back({(*baselines)[i].name, results[i].fitness, results[i].failure});
-  return true;
+  const std::string name = o.config.empty() ? "default" : fs::path(o.config).stem().string();
+  const std::string dir = o.out.empty() ? "out/" + name + "-" + std::to_string(config->seed) : o.out;
+  return runs::RunSession::start(dir, *config, name);
 }
 
 std::string baseline_text(const runs::RunRecord& record) {
@@ -100,114 +41,73 @@ std::string baseline_text(const runs::RunRecord& record) {
 }
 
 // the run itself, whichever evaluator spreads the work
-int evolve(Setup& s, evo::Evaluator& pool, int workers, const EvolveOptions& options, std::ostream& out,
+int evolve(runs::RunSession& s, evo::Evaluator& pool, int workers, const EvolveOptions& options, std::ostream& out,
            std::ostream& err) {
   Progress progress(err, ::isatty(STDERR_FILENO) != 0, options.quiet);
-  s.record.clock.workers = workers;
+  s.set_workers(workers);
   InterruptGuard interrupt;
-  const auto session_start = Clock::now();
-  std::int64_t session_evaluations = 0;
 
-  if (s.fresh)
-    if (auto measured = measure_baselines(s, pool); !measured) return fail(err, measured.diagnostics());
-  if (!s.run) {
-    auto created = evo::Evolution::create(s.config.evolution, s.config.seed);
-    if (!created) return fail(err, created.diagnostics());
-    s.run.emplace(std::move(created).value());
+  const bool fresh = s.needs_baselines();
+  if (fresh) {
+    auto measured = runs::measure_baselines(s.config(), pool);
+    if (!measured) return fail(err, measured.diagnostics());
+    s.set_baselines(std::move(measured).value());
   }
-  evo::Evolution& run = *s.run;
-  const std::string baselines = baseline_text(s.record);
-  progress.say((s.fresh ? "evolving into " : "resuming ") + s.dir + " (" + std::to_string(workers) +
+  const std::string baselines = baseline_text(s.record());
+  progress.say((fresh ? "evolving into " : "resuming ") + s.dir() + " (" + std::to_string(workers) +
                " workers; baselines: " + baselines + ")");
 
   // the loop: save after every iteration, stop cleanly when asked
-  const double wall_before = run.log().empty() ? 0.0 : run.log().back().wall_seconds;
-  const double seconds = s.config.simulation.seconds;
-  const auto save = [&](bool final) {
-    s.record.clock.wall_seconds = wall_before + std::chrono::duration<double>(Clock::now() - session_start).count();
-    s.record.clock.ended = final ? core::utc_now() : "";
-    return runs::save_run(s.dir, run, s.record, seconds, final);
-  };
+  const evo::Evolution& run = s.evolution();
   while (!run.finished()) {
-    const std::int64_t before = run.state().evaluations;
-    if (!run.initialized()) run.initialize(pool);
-    else run.step(pool);
-    session_evaluations += run.state().evaluations - before;
-    const double session = std::chrono::duration<double>(Clock::now() - session_start).count();
-    run.set_wall_seconds(wall_before + session);
-    if (auto saved = save(false); !saved) {
+    if (auto saved = s.step(pool); !saved) {
       progress.finish();
-      err << core::format_all(saved.diagnostics()) << "adam: the run stopped; the last checkpoint in " << s.dir
-          << " is intact: resume with 'adam evolve --resume " << s.dir << "'\n";
+      err << core::format_all(saved.diagnostics()) << "adam: the run stopped; the last checkpoint in " << s.dir()
+          << " is intact: resume with 'adam evolve --resume " << s.dir() << "'\n";
       return kExitInvalid;
     }
-    const double rate = session > 0 ? static_cast<double>(session_evaluations) / session : 0.0;
+    const double session = s.session_seconds();
+    const double rate = session > 0 ? static_cast<double>(s.session_evaluations()) / session : 0.0;
     const int left = run.config().iterations - run.iteration();
     const double per_iteration = rate > 0 ? run.config().population / rate : 0.0;
     progress.update(run.iteration(), run.config().iterations, run.best().fitness, rate, left * per_iteration);
     if (InterruptGuard::interrupted()) {
       progress.finish();
       err << "adam: interrupted after iteration " << run.iteration() << "; the checkpoint is saved. Resume with:\n"
-          << "  adam evolve --resume " << s.dir << "\n";
+          << "  adam evolve --resume " << s.dir() << "\n";
       return 128 + InterruptGuard::signal_number();
     }
   }
-  if (auto saved = save(true); !saved) {
+  if (auto saved = s.finish(); !saved) {
     progress.finish();
     err << core::format_all(saved.diagnostics())
-        << "adam: the run ended but its last files could not be written; the checkpoint in " << s.dir
-        << " is intact: free some space and run 'adam evolve --resume " << s.dir << "'\n";
+        << "adam: the run ended but its last files could not be written; the checkpoint in " << s.dir()
+        << " is intact: free some space and run 'adam evolve --resume " << s.dir() << "'\n";
     return kExitInvalid;
   }
   progress.finish();
   if (!options.no_report)
-    if (const int reported = run_report({s.dir}, out, err); reported != kExitOk) return reported;
+    if (const int reported = run_report({s.dir()}, out, err); reported != kExitOk) return reported;
   const auto& best = run.best();
   out << "best robot: id " << best.id << ", " << core::format_fixed(best.fitness, 3) << " m in "
-      << core::format_double(seconds) << " s (baselines: " << baselines << ")\n"
-      << "run folder: " << s.dir << "\n";
+      << core::format_double(s.config().simulation.seconds) << " s (baselines: " << baselines << ")\n"
+      << "run folder: " << s.dir() << "\n";
   return kExitOk;
-}
-
-// worker processes evaluate; fork() happens before anything starts threads. A --workers
-// override changes no result, so the config and the checkpoint keep the configured
-// count; run.json records the one used.
-int evolve_in_pool(Setup& setup, const EvolveOptions& options, std::ostream& out, std::ostream& err) {
-  evo::Config pool_config = setup.config.evolution;
-  if (options.workers) pool_config.workers = *options.workers;
-  farm::ProcessPool pool(evaluator_for(options, setup.config.simulation), farm::pool_options(pool_config));
-  return evolve(setup, pool, pool.workers(), options, out, err);
-}
-
-// under mpirun: rank 0 runs the evolution, the other ranks only evaluate, with the
-// settings rank 0 sends them (they touch no file)
-int evolve_mpi(const EvolveOptions& options, std::ostream& out, std::ostream& err) {
-  farm::MpiSession mpi(nullptr, nullptr);
-  if (mpi.rank() > 0) {
-    std::signal(SIGINT, SIG_IGN);  // Ctrl-C is rank 0's to handle
-    const std::string settings = farm::broadcast_from_root("");
-    if (settings.empty()) return kExitInvalid;  // rank 0 could not start the run
-    const auto config = runs::parse_config(settings, "settings from rank 0");
-    if (!config) return fail(err, config.diagnostics());
-    farm::serve_mpi_rank(evaluator_for(options, config->simulation), config->evolution.worker_time_limit);
-    return kExitOk;
-  }
-  auto setup = setup_run(options);
-  farm::broadcast_from_root(setup ? runs::write_config(setup->config) : "");
-  if (!setup) return fail(err, setup.diagnostics());
-  // a single rank keeps the worker processes, and with them the crash and hang guards
-  if (mpi.size() < 2) return evolve_in_pool(*setup, options, out, err);
-  farm::MpiEvaluator evaluator(mpi.size());
-  return evolve(*setup, evaluator, evaluator.workers(), options, out, err);
 }
 
 }  // namespace
 
 int run_evolve(const EvolveOptions& options, std::ostream& out, std::ostream& err) {
-  if (options.mpi || farm::launched_by_mpi()) return evolve_mpi(options, out, err);
+  EvaluationFarm farm(options.mpi, options.workers, options.evaluator);
+  if (farm.serves()) return farm.serve(err);
   auto setup = setup_run(options);
-  if (!setup) return fail(err, setup.diagnostics());
-  return evolve_in_pool(*setup, options, out, err);
+  if (!setup) {
+    farm.abandon();
+    return fail(err, setup.diagnostics());
+  }
+  return farm.run(setup->config(), [&](evo::Evaluator& evaluator, int workers) {
+    return evolve(*setup, evaluator, workers, options, out, err);
+  });
 }
 
 }  // namespace adam::app

@@ -59,6 +59,26 @@ struct EvolveOptions {
 };
 int run_evolve(const EvolveOptions& options, std::ostream& out, std::ostream& err);
 
+struct ExperimentOptions {
+  std::string file;             ///< the experiment file (TOML)
+  std::string out;              ///< experiment folder; empty = out/<experiment name>
+  std::string resume;           ///< folder of an experiment to finish
+  std::optional<int> workers;   ///< overrides the base config's evolution.workers
+  bool quiet = false;
+  bool mpi = false;             ///< spread over MPI ranks even if no MPI launcher is seen
+  bool no_report = false;       ///< no run reports (the summary draws its own stills)
+  EvaluatorFactory evaluator;   ///< how robots are scored; empty: by simulation
+};
+/// Runs every variant and seed of an experiment into its folder, then writes the summary.
+int run_experiment(const ExperimentOptions& options, std::ostream& out, std::ostream& err);
+
+struct SummaryOptions {
+  std::vector<std::string> dirs;  ///< experiment folders and run folders
+  std::string out;                ///< the summary's folder; empty: DIR/summary of the first experiment, else out/summary
+};
+/// Writes the HTML summary of the runs, with summary.csv and curves.csv.
+int run_summary(const SummaryOptions& options, std::ostream& out, std::ostream& err);
+
 struct RenderOptions {
   std::string file;
   std::string png;               ///< output picture
@@ -84,7 +104,8 @@ struct ExportOptions {
 /// Writes the robot as MJCF and/or URDF, each file replaced atomically.
 int run_export(const ExportOptions& options, std::ostream& out, std::ostream& err);
 
-/// Parses argv and runs the chosen command; `evaluator` is handed to `adam evolve`.
+/// Parses argv and runs the chosen command; `evaluator` is handed to `adam evolve` and
+/// `adam experiment`.
 int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& err,
             EvaluatorFactory evaluator = {});
 

@@ -16,10 +16,13 @@ std::string Progress::duration(double seconds) {
 }
 
 void Progress::update(int iteration, int iterations, double best, double evals_per_second, double eta_seconds) {
+  show("iteration " + std::to_string(iteration) + "/" + std::to_string(iterations) + "  best " +
+       core::format_fixed(best, 3) + " m  " + core::format_fixed(evals_per_second, 1) + " evals/s  ETA " +
+       duration(eta_seconds));
+}
+
+void Progress::show(const std::string& line) {
   if (m_quiet) return;
-  const std::string line = "iteration " + std::to_string(iteration) + "/" + std::to_string(iterations) + "  best " +
-                           core::format_fixed(best, 3) + " m  " + core::format_fixed(evals_per_second, 1) +
-                           " evals/s  ETA " + duration(eta_seconds);
   if (m_terminal) {
     m_out << "\r\033[K" << line << std::flush;
     m_open = true;

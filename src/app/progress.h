@@ -13,6 +13,8 @@ class Progress {
 
   /// "iteration 12/300  best 1.234 m  41.2 evals/s  ETA 4m12s"
   void update(int iteration, int iterations, double best, double evals_per_second, double eta_seconds);
+  /// Any progress line, shown as update's are.
+  void show(const std::string& line);
   /// A line of its own, after the progress line.
   void say(const std::string& line);
   /// Ends the progress line on a terminal.

@@ -1,0 +1,40 @@
+// adam summary DIR...: the HTML summary of an experiment's runs (report/summary_builder.h
+// makes it from what runs/summary_runs.h reads).
+
+#include <chrono>
+#include <ostream>
+
+#include "app/commands.h"
+#include "core/numbers.h"
+#include "report/summary_builder.h"
+#include "runs/experiment_folder.h"
+#include "runs/run_files.h"
+#include "runs/summary_runs.h"
+
+namespace adam::app {
+
+int run_summary(const SummaryOptions& options, std::ostream& out, std::ostream& err) {
+  const auto start = std::chrono::steady_clock::now();
+  auto runs = runs::read_summary_runs(options.dirs);
+  if (!runs) {
+    err << core::format_all(runs.diagnostics()) << "adam: no summary was written\n";
+    return kExitInvalid;
+  }
+  std::string dir = options.out;
+  for (const auto& d : options.dirs)
+    if (dir.empty() && runs::is_experiment_folder(d)) dir = d + "/" + runs::kSummaryDir;
+  if (dir.empty()) dir = std::string("out/") + runs::kSummaryDir;
+  const auto made = report::make_summary(*runs, dir);
+  if (!made) {
+    err << core::format_all(made.diagnostics()) << "adam: no summary was written; " << dir << " is as it was\n";
+    return kExitInvalid;
+  }
+  std::size_t count = 0;
+  for (const auto& v : runs->variants) count += v.runs.size();
+  const double took = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  out << "summary: " << made->index << " (" << count << " runs of " << runs->variants.size() << " variant"
+      << (runs->variants.size() == 1 ? "" : "s") << ", made in " << core::format_fixed(took, 1) << " s)\n";
+  return kExitOk;
+}
+
+}  // namespace adam::app

@@ -1,0 +1,72 @@
+#pragma once
+// Where a command's robots are evaluated: in worker processes that this process forks, or,
+// under an MPI launcher, on the other ranks of the job while rank 0 runs the command.
+// `adam evolve` and `adam experiment` both go through it.
+//
+//   EvaluationFarm farm(options.mpi, options.workers, options.evaluator);
+//   if (farm.serves()) return farm.serve(err);     // an MPI rank other than 0
+//   ... rank 0 (or no MPI): read the files, then, once per set of settings:
+//   farm.run(config, [&](evo::Evaluator& evaluator, int workers) { ...; return kExitOk; });
+//
+// Rank 0 sends each set of settings to the other ranks as it starts it, and tells them
+// when there are no more; they touch no file. A single rank (or --mpi without a launcher)
+// evaluates in worker processes as without MPI.
+
+#include <functional>
+#include <iosfwd>
+#include <memory>
+#include <optional>
+
+#include "app/commands.h"
+#include "evo/evaluator.h"
+#include "runs/config.h"
+
+namespace adam::farm {
+class MpiSession;
+}
+
+namespace adam::app {
+
+/// What runs once an evaluator is ready: given it and its number of workers, it returns
+/// the command's exit code.
+using EvaluationWork = std::function<int(evo::Evaluator& evaluator, int workers)>;
+
+class EvaluationFarm {
+ public:
+  /// MPI when `mpi` or an MPI launcher started this process; `workers` overrides the
+  /// config's count of worker processes; `evaluator` makes the scoring function (empty:
+  /// by simulation).
+  EvaluationFarm(bool mpi, std::optional<int> workers, EvaluatorFactory evaluator);
+  ~EvaluationFarm();  ///< rank 0: tells the other ranks that no more work comes
+  EvaluationFarm(const EvaluationFarm&) = delete;
+  EvaluationFarm& operator=(const EvaluationFarm&) = delete;
+
+  /// True on an MPI rank other than 0: it only evaluates (serve).
+  bool serves() const;
+
+  /// Such a rank's whole part: robots under each set of settings rank 0 sends, until it
+  /// says there are no more (exit 0) or that it could not start (exit 1).
+  int serve(std::ostream& err);
+
+  /// `work` with robots evaluated under `config`'s settings and time limit: a pool of
+  /// worker processes made for it (fork() happens before `work` starts anything else), or
+  /// the MPI ranks.
+  int run(const runs::RunConfig& config, const EvaluationWork& work);
+
+  /// Rank 0 has no more work for the other ranks: they end (exit 0). The destructor
+  /// says so too, unless abandon() or done() has.
+  void done();
+
+  /// Rank 0 could not start its work: the other ranks stop with exit 1.
+  void abandon();
+
+ private:
+  evo::EvaluateOne scoring(const sim::Settings& settings) const;
+
+  std::optional<int> m_workers;
+  EvaluatorFactory m_evaluator;
+  std::unique_ptr<farm::MpiSession> m_mpi;  ///< null without MPI
+  bool m_told = false;                      ///< the other ranks know there is no more work
+};
+
+}  // namespace adam::app
