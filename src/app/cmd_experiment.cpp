@@ -282,16 +282,23 @@ class ExperimentRunner {
   int m_complete = 0;
 };
 
+// "out/x/" as "out/x", so that the runs' folders read well in messages
+std::string folder(const std::string& dir) {
+  const fs::path clean = fs::path(dir).lexically_normal();
+  return (clean.filename().empty() ? clean.parent_path() : clean).string();
+}
+
 // the experiment folder: a new one for EXP.toml, or --resume's
 core::Result<std::pair<std::string, runs::Experiment>> setup(const ExperimentOptions& o) {
   if (!o.resume.empty()) {
-    auto e = runs::read_experiment_folder(o.resume);
+    const std::string dir = folder(o.resume);
+    auto e = runs::read_experiment_folder(dir);
     if (!e) return e.diagnostics();
-    return std::pair{o.resume, std::move(e).value()};
+    return std::pair{dir, std::move(e).value()};
   }
   auto e = runs::load_experiment(o.file);
   if (!e) return e.diagnostics();
-  const std::string dir = o.out.empty() ? "out/" + e->name : o.out;
+  const std::string dir = folder(o.out.empty() ? "out/" + e->name : o.out);
   if (auto made = runs::create_experiment_folder(dir, *e); !made) return made.diagnostics();
   return std::pair{dir, std::move(e).value()};
 }

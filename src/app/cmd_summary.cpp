@@ -2,6 +2,7 @@
 // makes it from what runs/summary_runs.h reads).
 
 #include <chrono>
+#include <filesystem>
 #include <ostream>
 
 #include "app/commands.h"
@@ -15,13 +16,19 @@ namespace adam::app {
 
 int run_summary(const SummaryOptions& options, std::ostream& out, std::ostream& err) {
   const auto start = std::chrono::steady_clock::now();
-  auto runs = runs::read_summary_runs(options.dirs);
+  // "out/x/" as "out/x", so that the runs' folders read well in messages
+  std::vector<std::string> dirs;
+  for (const auto& d : options.dirs) {
+    const std::filesystem::path clean = std::filesystem::path(d).lexically_normal();
+    dirs.push_back((clean.filename().empty() ? clean.parent_path() : clean).string());
+  }
+  auto runs = runs::read_summary_runs(dirs);
   if (!runs) {
     err << core::format_all(runs.diagnostics()) << "adam: no summary was written\n";
     return kExitInvalid;
   }
   std::string dir = options.out;
-  for (const auto& d : options.dirs)
+  for (const auto& d : dirs)
     if (dir.empty() && runs::is_experiment_folder(d)) dir = d + "/" + runs::kSummaryDir;
   if (dir.empty()) dir = std::string("out/") + runs::kSummaryDir;
   const auto made = report::make_summary(*runs, dir);
