@@ -98,6 +98,21 @@ std::string pool_key(const runs::RunConfig& c) {
   return key;
 }
 
+// "evolution.population is 30": the first key in which `found` is not `wanted` (the
+// worker count changes no result); empty when there is none
+std::string differing(const runs::RunConfig& found, const runs::RunConfig& wanted) {
+  if (found.seed != wanted.seed) return "seed is " + std::to_string(found.seed);
+  const auto a = runs::config_values(found);
+  const auto b = runs::config_values(wanted);
+  for (std::size_t i = 0; i < a.size(); ++i)
+    if (a[i].value != b[i].value && a[i].key != "evolution.workers")
+      return a[i].key + " is " + runs::toml_number(a[i].value, a[i].integer);
+  return "";
+}
+
+// "1 variant", "2 variants"
+std::string count(std::size_t n, const std::string& what) { return std::to_string(n) + " " + what + (n == 1 ? "" : "s"); }
+
 class ExperimentRunner {
  public:
   ExperimentRunner(std::string dir, runs::Experiment experiment, const ExperimentOptions& options, std::ostream& err)
@@ -119,9 +134,8 @@ class ExperimentRunner {
       if (!groups.count(key)) keys.push_back(key);
       groups[key].push_back(&j);
     }
-    m_progress.say("experiment " + m_experiment.name + " in " + m_dir + ": " + std::to_string(m_experiment.variants.size()) +
-                   " variants \u00d7 " + std::to_string(m_experiment.seeds.size()) + " seeds = " +
-                   std::to_string(m_jobs.size()) + " runs");
+    m_progress.say("experiment " + m_experiment.name + " in " + m_dir + ": " + count(m_experiment.variants.size(), "variant") +
+                   " \u00d7 " + count(m_experiment.seeds.size(), "seed") + " = " + count(m_jobs.size(), "run"));
     InterruptGuard interrupt;
     for (const auto& key : keys) {
       const std::vector<const Job*>& group = groups[key];
@@ -157,12 +171,11 @@ class ExperimentRunner {
                        ? runs::RunSession::resume(job.dir, job.variant->name)
                        : runs::RunSession::start(job.dir, config, job.variant->name);
     if (!session) return session.diagnostics();
-    const auto differ = runs::differing_keys(session->config(), config);
-    if (!differ.empty() || session->config().seed != job.seed)
+    if (auto differs = differing(session->config(), config); !differs.empty())
       return core::Diagnostics{core::error_at(job.dir + "/" + runs::kConfigFile, 0, 0,
-                                              (differ.empty() ? std::string("seed") : differ.front()) +
-                                                  " is not what variant '" + job.variant->name + "' of " + m_dir + "/" +
-                                                  runs::kExperimentFile + " gives this run")};
+                                              differs + ", but variant '" + job.variant->name + "' of " + m_dir + "/" +
+                                                  runs::kExperimentFile + " gives this run another: it is not this "
+                                                  "experiment's run")};
     if (session->complete()) {
       m_done_evaluations += session->evolution().state().evaluations;
       ++m_complete;

@@ -183,6 +183,18 @@ TEST_F(Experiment, AnInterruptSavesEveryRunAndSaysHowToResume) {
       << read_file(tmp / "resume.log");
   EXPECT_TRUE(fs::exists(dir + "/summary/index.html"));
   EXPECT_GE(nlohmann::json::parse(read_file(dir + "/runs/slippery-no-crossover/seed-2/run.json"))["sessions"].get<int>(), 1);
+
+  // a run folder whose config is not its variant's is not taken for the experiment's run
+  const std::string config = dir + "/runs/crossover/seed-2/config.toml";
+  std::string text = read_file(config);
+  text.replace(text.find("population = 4"), 14, "population = 5");
+  write_file(config, text);
+  EXPECT_EQ(run_adam({"experiment", "--resume", dir, "--quiet", "--no-report"}, tmp / "resume.log"), 1);
+  EXPECT_NE(read_file(tmp / "resume.log")
+                .find(config + ": error: evolution.population is 5, but variant 'crossover' of " + dir +
+                      "/experiment.toml gives this run another: it is not this experiment's run"),
+            std::string::npos)
+      << read_file(tmp / "resume.log");
 }
 
 TEST_F(Experiment, BadInputIsAClearErrorAndTouchesNothing) {
