@@ -31,9 +31,9 @@ std::string fitted(const std::string& label, double width, double size) {
   if (text_width(label, size) <= width) return label;
   std::string cut = label;
   while (!cut.empty() && text_width(cut + "\u2026", size) > width) {
-    cut.pop_back();
-    while (!cut.empty() && (static_cast<unsigned char>(cut.back()) & 0xC0) == 0x80) cut.pop_back();  // whole letters
-    if (!cut.empty() && static_cast<unsigned char>(cut.back()) >= 0xC0) cut.pop_back();
+    // drop the last letter: its UTF-8 continuation bytes, then its first byte
+    while (!cut.empty() && (static_cast<unsigned char>(cut.back()) & 0xC0) == 0x80) cut.pop_back();
+    if (!cut.empty()) cut.pop_back();
   }
   return cut + "\u2026";
 }

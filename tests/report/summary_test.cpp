@@ -43,6 +43,20 @@ TEST(BoxPlot, DrawsEveryValueOverItsBox) {
   EXPECT_EQ(std::set<std::string>(xs.begin(), xs.end()).size(), 6u);
 }
 
+TEST(BoxPlot, ALabelTooLongForItsPlaceIsCutBetweenLetters) {
+  BoxPlot p;
+  std::string long_label;
+  for (int i = 0; i < 60; ++i) long_label += "\u00fc";  // two bytes each
+  for (int i = 0; i < 6; ++i) p.groups.push_back({long_label, {1.0}, "#000"});
+  const XmlDocument svg(draw_box_plot(p), "box.svg");
+  ASSERT_TRUE(svg.ok()) << svg.error() << " (cut inside a letter?)";
+  const auto texts = svg.values("//*[local-name()='text']");
+  const auto cut = std::find_if(texts.begin(), texts.end(), [](const std::string& t) { return t.rfind("\u00fc", 0) == 0; });
+  ASSERT_NE(cut, texts.end());
+  EXPECT_LT(cut->size(), long_label.size());
+  EXPECT_EQ(cut->substr(cut->size() - 3), "\u2026");
+}
+
 TEST(LineChart, ABandIsOnePolygonAlongBothBounds) {
   LineChart c;
   c.series.push_back({"mean", {0, 1, 2, 3}, {1, 2, 3, 4}, "#000", 2.0, false});
