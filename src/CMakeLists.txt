@@ -22,6 +22,7 @@ function(adam_plugin target name)
 endfunction()
 
 add_subdirectory(core)
+add_subdirectory(stats)
 add_subdirectory(robot)
 add_subdirectory(script)
 add_subdirectory(sim)

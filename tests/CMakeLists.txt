@@ -18,6 +18,9 @@ endfunction()
 set(ADAM_TEST_LIBS adam_core)
 adam_test(core_tests core/rng_test.cpp core/numbers_test.cpp core/math_test.cpp core/atomic_file_test.cpp)
 
+set(ADAM_TEST_LIBS adam_stats)
+adam_test(stats_tests stats/mann_whitney_test.cpp stats/effect_size_test.cpp stats/bootstrap_test.cpp)
+
 set(ADAM_TEST_LIBS adam_robot)
 adam_test(robot_tests robot/module_test.cpp robot/assemble_test.cpp robot/validate_test.cpp
   robot/tree_edit_test.cpp)
@@ -54,7 +57,8 @@ set(ADAM_TEST_LIBS adam_media adam_script ${OpenCV_LIBS})
 adam_test(media_tests media/scene_test.cpp media/movie_test.cpp)
 
 set(ADAM_TEST_LIBS adam_runs)
-adam_test(runs_tests runs/config_test.cpp runs/saved_robots_test.cpp)
+adam_test(runs_tests runs/config_test.cpp runs/saved_robots_test.cpp runs/experiment_test.cpp
+  runs/summary_runs_test.cpp)
 
 # the app tests read pictures back with video/png.h; their in-process commands open the
 # plugins beside the test executable
@@ -99,7 +103,7 @@ adam_test(farm_tests farm/process_pool_test.cpp)
 find_package(LibXml2 REQUIRED)
 set(ADAM_TEST_LIBS adam_report LibXml2::LibXml2)
 adam_test(report_tests report/ticks_test.cpp report/format_test.cpp report/lineage_test.cpp report/plot_test.cpp
-  report/page_test.cpp)
+  report/page_test.cpp report/summary_test.cpp)
 
 # `adam report` on a real run, made once by the report_run fixture: a small evolution
 # whose last step writes the report; the browser tests open it in headless Chromium
@@ -114,6 +118,11 @@ adam_test(report_command_tests app/report_command_test.cpp app/report_browser_te
 unset(ADAM_TEST_PROPERTIES)
 target_compile_definitions(report_command_tests PRIVATE ADAM_REPORT_RUN="${ADAM_REPORT_RUN}")
 add_dependencies(report_command_tests adam adam_test_plugins)
+
+# `adam experiment` and `adam summary` as the user runs them, the summary in headless Chromium
+set(ADAM_TEST_LIBS adam_app adam_media LibXml2::LibXml2 ${OpenCV_LIBS})
+adam_test(experiment_tests app/experiment_test.cpp app/summary_browser_test.cpp)
+add_dependencies(experiment_tests adam adam_test_plugins)
 
 # the exporters' files are read back by the tools they are for: MuJoCo loads the MJCF,
 # check_urdf the URDF, libxml2 both; Debian's MuJoCo config also names qhull's headers,

@@ -12,6 +12,9 @@ add_library(adam_app STATIC
   cmd_render.cpp
   cmd_report.cpp
   cmd_export.cpp
+  cmd_experiment.cpp
+  cmd_summary.cpp
+  evaluation.cpp
   image_size.cpp
   outputs.cpp
   interrupt.cpp

@@ -35,6 +35,7 @@ MediaPlugin make_table() {
   t.write_movie = &media::write_movie;
   t.picture_png = &picture_png;
   t.make_report = &report::make_report;
+  t.make_summary = &report::make_summary;
   return t;
 }
 

@@ -14,6 +14,7 @@
 #include "render/camera.h"
 #include "render/shaders.h"
 #include "report/builder.h"
+#include "report/summary_builder.h"
 #include "robot/robot.h"
 #include "sim/trajectory.h"
 
@@ -47,6 +48,8 @@ struct MediaPlugin {
   core::Result<std::string> (*picture_png)(const robot::Robot& robot, const PictureRequest& request) = nullptr;
   /// report::make_report
   core::Result<report::MadeReport> (*make_report)(const std::string& run_dir) = nullptr;
+  /// report::make_summary
+  core::Result<report::MadeSummary> (*make_summary)(const runs::SummaryRuns& runs, const std::string& dir) = nullptr;
 };
 
 }  // namespace adam::app
