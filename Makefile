@@ -6,15 +6,18 @@ BUILD   ?= build
 SANITIZE_BUILD ?= build-sanitize
 FUZZ_BUILD   := $(SANITIZE_BUILD)
 FUZZ_SECONDS ?= 300
-FUZZ_TARGETS := script config checkpoint
+FUZZ_TARGETS := script simulate config checkpoint
 JOBS    ?= $(shell nproc)
 ADAM    := $(BUILD)/adam
 
 # Debian packages needed to build and run; the tests need a few more
 PACKAGES      := cmake make g++ pkg-config libeigen3-dev libcli11-dev libtomlplusplus-dev \
                  nlohmann-json3-dev libode-dev libosmesa6-dev libopencv-dev libpng-dev ffmpeg \
-                 libkainjow-mustache-dev libopenmpi-dev openmpi-bin libgtest-dev libbenchmark-dev
+                 libkainjow-mustache-dev libopenmpi-dev openmpi-bin libgtest-dev libbenchmark-dev \
+                 libboost-math-dev
 TEST_PACKAGES := $(PACKAGES) chromium clang-14 libclang-rt-14-dev
+# the exports are read back by MuJoCo and by check_urdf
+TEST_PACKAGES += libmujoco-dev liburdfdom-tools
 
 # the tests read reports back with libxml2, and every build configures the tests
 PACKAGES      += libxml2-dev
@@ -75,10 +78,16 @@ fuzz-build: sanitize-configure
 fuzz: fuzz-build
 	@printf '%s\n' $(FUZZ_TARGETS) | xargs -P $(words $(FUZZ_TARGETS)) -I{} tests/fuzz/run.sh $(FUZZ_BUILD) {} $(FUZZ_SECONDS)
 
+# the start-up benchmark times commands with hyperfine and /usr/bin/time
+BENCH_PACKAGES := hyperfine time
+
 bench: build
+	$(call install_missing,$(BENCH_PACKAGES))
+	tests/bench/startup.sh $(ADAM)
 	$(BUILD)/tests/bench_sim
 	$(BUILD)/tests/bench_render
 	$(BUILD)/tests/bench_video_memory
+	$(BUILD)/tests/bench_export
 
 clean:
 	rm -rf $(BUILD) $(SANITIZE_BUILD)

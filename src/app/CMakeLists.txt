@@ -1,41 +1,34 @@
-# the command-line front end; a library so that tests can drive the commands in-process
+# the command-line front end; a library so that tests can drive the commands in-process.
+# It holds no media and no MPI: those are plugins opened on first use (plugins.h). The
+# camera names come from render's camera.cpp, plain math: a program takes from a static
+# library only the objects it uses, and --as-needed leaves OSMesa out of adam.
 add_library(adam_app STATIC
-  files.cpp
+  cli.cpp
+  cli_options.cpp
   cmd_check.cpp
   cmd_fmt.cpp
   cmd_simulate.cpp
   cmd_evolve.cpp
   cmd_render.cpp
   cmd_report.cpp
-  baselines.cpp
-  cli_options.cpp
+  cmd_export.cpp
+  cmd_experiment.cpp
+  cmd_summary.cpp
+  evaluation.cpp
   image_size.cpp
+  outputs.cpp
   interrupt.cpp
-  movie.cpp
-  progress.cpp
-  report_files.cpp
-  report_media.cpp
-  report_templates.cpp
-  run_folder.cpp
-  scene.cpp
-  shader_files.cpp
-  sim_evaluator.cpp
-  still.cpp
-  config.cpp
-  trajectory_csv.cpp
-  cli.cpp)
-find_package(tomlplusplus REQUIRED)
-find_package(nlohmann_json 3 REQUIRED)
-target_link_libraries(adam_app PUBLIC adam_script adam_sim adam_evo adam_render adam_video adam_report CLI11::CLI11
-  tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)
-target_compile_definitions(adam_app PRIVATE ADAM_VERSION="${PROJECT_VERSION}")
-adam_embed_text(adam_app ${CMAKE_CURRENT_BINARY_DIR}/baselines_embedded.cpp app/baselines.h
-  adam::app::embedded_baselines
-  ${PROJECT_SOURCE_DIR}/examples/caterpillar.adam ${PROJECT_SOURCE_DIR}/examples/quadruped.adam)
-adam_embed_text(adam_app ${CMAKE_CURRENT_BINARY_DIR}/templates_embedded.cpp app/report_templates.h
-  adam::app::embedded_templates
-  ${PROJECT_SOURCE_DIR}/templates/report.html ${PROJECT_SOURCE_DIR}/templates/style.css)
+  plugins.cpp
+  progress.cpp)
+target_link_libraries(adam_app PUBLIC adam_farm adam_runs adam_interop adam_render CLI11::CLI11 ${CMAKE_DL_LIBS})
+
+# the media pipeline and the report, for the commands that draw, film and report
+add_library(adam_media_plugin MODULE media_plugin.cpp)
+target_link_libraries(adam_media_plugin PRIVATE adam_report adam_media)
+adam_plugin(adam_media_plugin adam_media)
 
 add_executable(adam main.cpp)
 target_link_libraries(adam PRIVATE adam_app)
 set_target_properties(adam PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+# building adam builds what it opens
+add_dependencies(adam adam_media_plugin adam_mpi_plugin)

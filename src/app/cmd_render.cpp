@@ -1,60 +1,55 @@
 #include <ostream>
 
 #include "app/commands.h"
-#include "app/files.h"
 #include "app/image_size.h"
-#include "app/shader_files.h"
-#include "app/still.h"
+#include "app/outputs.h"
+#include "app/plugins.h"
 #include "core/atomic_file.h"
+#include "core/files.h"
+#include "core/limits.h"
 #include "script/script.h"
-#include "video/png.h"
 
 namespace adam::app {
 
 int run_render(const RenderOptions& options, std::ostream& out, std::ostream& err) {
+  if (auto checked = check_outputs({options.file, options.shaders}, {{"--png", options.png, {".png"}}}); !checked) {
+    err << core::format_all(checked.diagnostics());
+    return kExitInvalid;
+  }
   const auto size = parse_image_size(options.size);
-  const auto mode = render::camera_mode_from_name(options.camera);
-  if (!size || !mode) {
-    err << "adam render: bad --size or --camera\n";
+  if (!size) {
+    err << core::format_all(size.diagnostics());
     return kExitUsage;
   }
-  const auto text = read_text_file(options.file);
+  const auto mode = render::camera_mode_from_name(options.camera);
+  const auto text = core::read_text_file(options.file, core::kMaxScriptBytes);
   if (!text) {
     err << core::format_all(text.diagnostics());
     return kExitInvalid;
   }
-  const auto loaded = script::load(*text, options.file);
+  const auto loaded = script::load(*text, core::display_name(options.file));
   if (!loaded) {
     err << core::format_all(loaded.diagnostics());
     return kExitInvalid;
   }
-  const auto shaders = load_shaders(options.shaders);
+  // drawing needs the media library (app/plugins.h), opened once the robot is known good
+  const auto media = media_plugin();
+  if (!media) {
+    err << core::format_all(media.diagnostics());
+    return kExitInvalid;
+  }
+  const auto shaders = (*media)->load_shaders(options.shaders);
   if (!shaders) {
     err << core::format_all(shaders.diagnostics());
     return kExitInvalid;
   }
-  render::RendererDef def;
-  def.width = size->width;
-  def.height = size->height;
-  auto renderer = render::Renderer::create(def, *shaders);
-  if (!renderer) {
-    err << core::format_all(renderer.diagnostics());
-    return kExitInvalid;
-  }
-  render::CameraDef camera;
-  camera.mode = *mode;
-  const auto image = render_still(renderer.value(), loaded->robot, camera);
-  if (!image) {
-    err << core::format_all(image.diagnostics());
-    return kExitInvalid;
-  }
-  const auto png = video::encode_png(*image);
+  const auto png = (*media)->picture_png(loaded->robot, {size->width, size->height, mode.value_or(render::CameraMode::chase), &shaders.value()});
   if (!png) {
     err << core::format_all(png.diagnostics());
     return kExitInvalid;
   }
-  if (const std::string failure = core::write_file_atomic(options.png, *png); !failure.empty()) {
-    err << options.png << ": error: cannot write the picture (" << failure << ")\n";
+  if (auto written = core::write_file_atomic(options.png, *png); !written) {
+    err << options.png << ": error: cannot write the picture (" << written.diagnostics().front().message << ")\n";
     return kExitInvalid;
   }
   out << options.png << ": " << format_image_size(*size) << " picture of robot '" << loaded->robot.name << "' ("

@@ -2,10 +2,14 @@
 // The `adam` subcommands. Each returns the process exit code: 0 ok, 1 invalid input
 // (bad file, bad robot, failed run), 2 bad usage (handled by the CLI layer).
 
+#include <functional>
 #include <iosfwd>
 #include <optional>
 #include <string>
 #include <vector>
+
+#include "evo/evaluator.h"
+#include "sim/settings.h"
 
 namespace adam::app {
 
@@ -39,6 +43,10 @@ struct SimulateOptions {
 };
 int run_simulate(const SimulateOptions& options, std::ostream& out, std::ostream& err);
 
+/// Makes the function that scores one robot under a run's settings; empty means
+/// runs::sim_evaluator (a caller may wrap it, e.g. to inject faults).
+using EvaluatorFactory = std::function<evo::EvaluateOne(const sim::Settings&)>;
+
 struct EvolveOptions {
   std::string config;           ///< TOML config; empty = defaults
   std::string out;              ///< run folder; empty = out/<config name>-<seed>
@@ -47,8 +55,29 @@ struct EvolveOptions {
   bool quiet = false;
   bool mpi = false;             ///< spread over MPI ranks even if no MPI launcher is seen
   bool no_report = false;       ///< skip the report at the end (adam report makes it later)
+  EvaluatorFactory evaluator;   ///< how robots are scored; empty: by simulation
 };
 int run_evolve(const EvolveOptions& options, std::ostream& out, std::ostream& err);
+
+struct ExperimentOptions {
+  std::string file;             ///< the experiment file (TOML)
+  std::string out;              ///< experiment folder; empty = out/<experiment name>
+  std::string resume;           ///< folder of an experiment to finish
+  std::optional<int> workers;   ///< overrides the base config's evolution.workers
+  bool quiet = false;
+  bool mpi = false;             ///< spread over MPI ranks even if no MPI launcher is seen
+  bool no_report = false;       ///< no run reports (the summary draws its own stills)
+  EvaluatorFactory evaluator;   ///< how robots are scored; empty: by simulation
+};
+/// Runs every variant and seed of an experiment into its folder, then writes the summary.
+int run_experiment(const ExperimentOptions& options, std::ostream& out, std::ostream& err);
+
+struct SummaryOptions {
+  std::vector<std::string> dirs;  ///< experiment folders and run folders
+  std::string out;                ///< the summary's folder; empty: DIR/summary of the first experiment, else out/summary
+};
+/// Writes the HTML summary of the runs, with summary.csv and curves.csv.
+int run_summary(const SummaryOptions& options, std::ostream& out, std::ostream& err);
 
 struct RenderOptions {
   std::string file;
@@ -62,10 +91,24 @@ int run_render(const RenderOptions& options, std::ostream& out, std::ostream& er
 struct ReportOptions {
   std::string run_dir;  ///< a run folder of `adam evolve`
 };
-/// Writes RUN_DIR/report/index.html and its files; `adam evolve` calls it when a run ends.
+/// Writes RUN_DIR/report/index.html and its files, holding the run folder's lock.
 int run_report(const ReportOptions& options, std::ostream& out, std::ostream& err);
+/// The same without the lock, for `adam evolve`, which holds it, at the end of a run.
+int write_report(const std::string& dir, std::ostream& out, std::ostream& err);
 
-/// Parses argv and runs the chosen command.
-int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& err);
+struct ExportOptions {
+  std::string robot;
+  std::string config;  ///< TOML file with a [simulation] section; empty = defaults
+  std::string mjcf;    ///< MJCF output (MuJoCo); empty = none
+  std::string urdf;    ///< URDF output; empty = none
+  std::string out;     ///< output whose extension names the format (.xml or .mjcf, .urdf); empty = none
+};
+/// Writes the robot as MJCF and/or URDF, each file replaced atomically.
+int run_export(const ExportOptions& options, std::ostream& out, std::ostream& err);
+
+/// Parses argv and runs the chosen command; `evaluator` is handed to `adam evolve` and
+/// `adam experiment`.
+int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& err,
+            EvaluatorFactory evaluator = {});
 
 }  // namespace adam::app

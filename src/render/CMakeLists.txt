@@ -1,4 +1,4 @@
-# the only OpenGL user: OSMesa (never libGL, see PLATFORM.md), shaders embedded at build time
+# the only OpenGL user: OSMesa (never libGL, see docs/platform.md), shaders embedded at build time
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET GLOBAL osmesa)
 
@@ -12,6 +12,7 @@ add_library(adam_render STATIC
   camera.cpp
   renderer.cpp
   shaders.cpp
+  detail/composite.cpp
   detail/context.cpp
   detail/frame.cpp
   detail/meshes.cpp

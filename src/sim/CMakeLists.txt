@@ -6,6 +6,7 @@ add_library(adam_sim STATIC
   settings.cpp
   condition.cpp
   controller.cpp
+  rigid_bodies.cpp
   episode.cpp
   verify.cpp
   detail/body_plan.cpp

@@ -9,11 +9,14 @@
 #include <condition_variable>
 #include <deque>
 #include <mutex>
+#include <optional>
 #include <thread>
 #include <cstdio>
 #include <cstring>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
+
+#include "core/interrupt.h"
 
 namespace adam::video {
 
@@ -55,17 +58,20 @@ int fourcc_of(const Codec& codec) {
 Codec h264() { return {"H.264", "avc1", ".mp4"}; }
 Codec vp9() { return {"VP9", "VP90", ".webm"}; }
 
-std::string check_video_def(const VideoDef& def) {
+core::Result<bool> check_video_def(const VideoDef& def, const std::string& path) {
+  const auto bad = [&](const std::string& why) { return core::error_at(path, 0, 0, why); };
   const std::string size = std::to_string(def.width) + "x" + std::to_string(def.height);
-  if (def.width < 16 || def.height < 16 || def.width > 8192 || def.height > 8192)
-    return "video size " + size + " outside [16, 8192] per side";
+  const auto in = [](int v) { return v >= core::kMinImageSide && v <= core::kMaxImageSide; };
+  if (!in(def.width) || !in(def.height))
+    return bad("video size " + size + " outside [" + std::to_string(core::kMinImageSide) + ", " +
+               std::to_string(core::kMaxImageSide) + "] per side");
   if (def.width % 2 != 0 || def.height % 2 != 0)
-    return "video size " + size + " has an odd side; width and height must be even (H.264 and VP9 need it)";
-  if (!(def.fps > 0.0 && def.fps <= 240.0)) return "frame rate " + std::to_string(def.fps) + " outside (0, 240]";
-  if (def.codecs.empty()) return "no codec to try";
+    return bad("video size " + size + " has an odd side; width and height must be even (H.264 and VP9 need it)");
+  if (!(def.fps > 0.0 && def.fps <= 240.0)) return bad("frame rate " + std::to_string(def.fps) + " outside (0, 240]");
+  if (def.codecs.empty()) return bad("no codec to try");
   for (const auto& c : def.codecs)
-    if (c.fourcc.size() != 4) return "codec " + c.name + " has fourcc '" + c.fourcc + "', not four characters";
-  return "";
+    if (c.fourcc.size() != 4) return bad("codec " + c.name + " has fourcc '" + c.fourcc + "', not four characters");
+  return true;
 }
 
 struct VideoWriter::Impl {
@@ -73,6 +79,7 @@ struct VideoWriter::Impl {
   Codec codec;
   std::string path;
   std::string temp;
+  std::optional<core::TempFileMark> temp_mark;  // so that a second Ctrl-C removes it too
   cv::VideoWriter writer;  // touched only by the encoding thread once it runs
   int frames = 0;
   bool finished = false;
@@ -133,7 +140,7 @@ struct VideoWriter::Impl {
 };
 
 core::Result<VideoWriter> VideoWriter::open(const std::string& path, const VideoDef& def) {
-  if (const std::string bad = check_video_def(def); !bad.empty()) return error(path, bad);
+  if (auto checked = check_video_def(def, path); !checked) return checked.diagnostics();
 
   // the codec that matches the target's extension goes first
   std::vector<Codec> order;
@@ -163,6 +170,7 @@ core::Result<VideoWriter> VideoWriter::open(const std::string& path, const Video
       impl->codec = codec;
       impl->path = target;
       impl->temp = temp;
+      impl->temp_mark.emplace(temp);
       break;
     }
     ::unlink(temp.c_str());

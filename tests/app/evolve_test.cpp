@@ -9,9 +9,9 @@
 #include <cstring>
 #include <thread>
 
-#include "support/run_folder.h"
 #include "core/numbers.h"
 #include "evo/evolution.h"
+#include "support/run_folder.h"
 
 namespace adam::app {
 namespace {
@@ -86,7 +86,7 @@ TEST_F(Evolve, RefusesToOverwriteARun) {
   const std::string before = read_file(dir + "/log.csv");
   const int code = run_adam({"evolve", config(), "--out", dir, "--quiet", "--no-report"}, tmp / "again.log");
   EXPECT_EQ(code, 1);
-  EXPECT_NE(read_file(tmp / "again.log").find("is not empty: continue that run with 'adam evolve --resume"),
+  EXPECT_NE(read_file(tmp / "again.log").find("holds a run already: continue it with 'adam evolve --resume"),
             std::string::npos)
       << read_file(tmp / "again.log");
   EXPECT_EQ(read_file(dir + "/log.csv"), before);
@@ -188,7 +188,7 @@ TEST_F(Evolve, CrashingAndHangingWorkersAreScoredZeroAndTheRunGoesOn) {
     write_file(tmp / "fault.toml", cfg);
     const std::string dir = tmp / (std::string("fault_") + fault[0]);
     const int code = run_adam({"evolve", tmp / "fault.toml", "--out", dir, "--quiet", "--no-report"}, tmp / "fault.log",
-                              {std::string("ADAM_TEST_FAULT=") + fault});
+                              {std::string("ADAM_TEST_FAULT=") + fault}, ADAM_FAULTY_BINARY);
     ASSERT_EQ(code, 0) << read_file(tmp / "fault.log");
     const std::string failures = read_file(dir + "/failures.csv");
     const std::string want = fault[0] == 'c' ? "worker crashed (signal 11)" : "worker timed out after 3 s";

@@ -3,40 +3,21 @@
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
+#include <signal.h>
 
-#include "support/run_folder.h"
+#include <chrono>
+#include <thread>
+
 #include "evo/evolution.h"
+#include "support/mpirun.h"
+#include "support/run_folder.h"
 
 namespace adam::app {
 namespace {
 
 using namespace adam::testing;
 
-// mpirun as root needs the first two; --oversubscribe allows more ranks than cores, and
-// idle ranks yield the processor instead of spinning on it. Under the sanitizers, OpenMPI's own leaks are told apart by their whole stacks (its
-// libraries have no frame pointers for the fast unwinder) and components that stay loaded.
-std::vector<std::string> mpi_env() {
-  std::vector<std::string> env = {"OMPI_ALLOW_RUN_AS_ROOT=1", "OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1",
-                                  "OMPI_MCA_mca_base_component_disable_dlclose=1", "OMPI_MCA_mpi_yield_when_idle=1"};
-  for (const char* var : {"ASAN_OPTIONS", "LSAN_OPTIONS"}) {
-    const char* now = std::getenv(var);
-    env.push_back(std::string(var) + "=" + (now ? std::string(now) + ":" : "") + "fast_unwind_on_malloc=0");
-  }
-  return env;
-}
 const std::vector<std::string> kMpiEnv = mpi_env();
-
-int run_mpirun(int ranks, const std::vector<std::string>& args, const std::string& log,
-               std::vector<std::string> env = kMpiEnv) {
-  const std::string cmd = "mpirun --oversubscribe -np " + std::to_string(ranks) + " " + ADAM_BINARY;
-  std::string line;
-  for (const auto& e : env) line += e + " ";
-  line += cmd;
-  for (const auto& a : args) line += " " + a;
-  line += " >" + log + " 2>&1";
-  const int status = std::system(line.c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-}
 
 class Mpi : public ::testing::Test {
  protected:
@@ -66,7 +47,7 @@ TEST_F(Mpi, ASingleRankKeepsTheWorkerProcessesAndTheirCrashGuard) {
   const std::string dir = tmp / "single";
   auto env = kMpiEnv;
   env.push_back("ADAM_TEST_FAULT=crash:3");
-  ASSERT_EQ(run_mpirun(1, {"evolve", tmp / "tiny.toml", "--out", dir, "--quiet", "--no-report"}, tmp / "single.log", env), 0)
+  ASSERT_EQ(run_mpirun(1, {"evolve", tmp / "tiny.toml", "--out", dir, "--quiet", "--no-report"}, tmp / "single.log", env, ADAM_FAULTY_BINARY), 0)
       << read_file(tmp / "single.log");
   EXPECT_NE(read_file(dir + "/failures.csv").find("worker crashed (signal 11)"), std::string::npos);
 }
@@ -77,7 +58,7 @@ TEST_F(Mpi, ADeadRankStopsTheRunWithItsCheckpointIntact) {
   const std::string dir = tmp / "dies";
   auto env = kMpiEnv;
   env.push_back("ADAM_TEST_FAULT=crash:9");
-  const int code = run_mpirun(3, {"evolve", tmp / "tiny.toml", "--out", dir, "--quiet", "--no-report"}, tmp / "dies.log", env);
+  const int code = run_mpirun(3, {"evolve", tmp / "tiny.toml", "--out", dir, "--quiet", "--no-report"}, tmp / "dies.log", env, ADAM_FAULTY_BINARY);
   EXPECT_NE(code, 0);
   const std::string log = read_file(tmp / "dies.log");
   EXPECT_NE(log.find("signal 11"), std::string::npos) << log;  // mpirun names the rank and the signal
@@ -98,13 +79,39 @@ TEST_F(Mpi, ARankThatHangsStopsTheRunInsteadOfWaitingForever) {
   const std::string dir = tmp / "hangs";
   auto env = kMpiEnv;
   env.push_back("ADAM_TEST_FAULT=hang:9");  // first met in iteration 5, as in the test above
-  const int code = run_mpirun(3, {"evolve", tmp / "limited.toml", "--out", dir, "--quiet", "--no-report"}, tmp / "hangs.log", env);
+  const int code = run_mpirun(3, {"evolve", tmp / "limited.toml", "--out", dir, "--quiet", "--no-report"}, tmp / "hangs.log", env, ADAM_FAULTY_BINARY);
   EXPECT_NE(code, 0);
   const std::string log = read_file(tmp / "hangs.log");
   EXPECT_NE(log.find("took longer than worker_time_limit"), std::string::npos) << log;
   const auto saved = evo::Evolution::restore(read_file(dir + "/checkpoint.bin"));
   ASSERT_TRUE(saved.ok()) << core::format_all(saved.diagnostics());
   EXPECT_GE(saved->iteration(), 2) << log;
+}
+
+TEST_F(Mpi, SigtermFromTheLauncherSaysHowToResume) {
+  // what Slurm sends: mpirun passes it on to the ranks, and may kill them soon after
+  std::string cfg = kTinyConfig;
+  cfg.replace(cfg.find("iterations = 6"), 14, "iterations = 100000");
+  write_file(tmp / "long.toml", cfg);
+  const std::string dir = tmp / "term";
+  std::string line = "exec env";
+  for (const auto& e : kMpiEnv) line += " " + e;
+  line += " mpirun --oversubscribe -np 3 " + std::string(ADAM_BINARY) + " evolve " + (tmp / "long.toml") + " --out " +
+          dir + " --quiet --no-report --workers 4 >" + (tmp / "term.log") + " 2>&1";
+  const pid_t pid = fork();
+  if (pid == 0) {
+    execl("/bin/sh", "sh", "-c", line.c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  for (int i = 0; i < 6000 && !std::filesystem::exists(dir + "/checkpoint.bin"); ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  ASSERT_TRUE(std::filesystem::exists(dir + "/checkpoint.bin")) << read_file(tmp / "term.log");
+  kill(pid, SIGTERM);
+  EXPECT_NE(wait_adam(pid), 0);
+  const std::string log = read_file(tmp / "term.log");
+  EXPECT_NE(log.find("Resume with:\n  adam evolve --resume " + dir), std::string::npos) << log;
+  EXPECT_NE(log.find("--workers has no effect under MPI with 3 ranks"), std::string::npos) << log;
+  EXPECT_TRUE(evo::Evolution::restore(read_file(dir + "/checkpoint.bin")).ok());
 }
 
 }  // namespace

@@ -1,11 +1,13 @@
-#include "evo/checkpoint.h"
+#include "evo/detail/checkpoint.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "evo/robot_codec.h"
+#include "core/bytes.h"
+#include "evo/evolution.h"
 #include "evo_test_util.h"
+#include "robot/codec.h"
 
 namespace adam::evo {
 namespace {
@@ -100,8 +102,35 @@ TEST(Checkpoint, OtherFilesAndVersionsAreRefusedByName) {
   ASSERT_FALSE(refused.ok());
   EXPECT_EQ(refused.diagnostics()[0].message, "cannot resume from this checkpoint: version " +
                                                   std::to_string(kCheckpointVersion + 1) +
-                                                  " is not supported (this build reads version " +
+                                                  " is not supported (this build reads versions " +
+                                                  std::to_string(kCheckpointVersionWithoutContext) + " and " +
                                                   std::to_string(kCheckpointVersion) + ")");
+}
+
+TEST(Checkpoint, TheContextTravelsAndAVersion2CheckpointStillReads) {
+  FunctionEvaluator eval(analytic_fitness);
+  Evolution run = started(small_config(4, 2), 52, eval, 1);
+  run.set_context("seed = 52\n");
+  const auto back = Evolution::restore(run.checkpoint());
+  ASSERT_TRUE(back.ok()) << core::format_all(back.diagnostics());
+  EXPECT_EQ(back->context(), "seed = 52\n");
+  EXPECT_EQ(back->checkpoint(), run.checkpoint());
+
+  // the same state as version 2 wrote it: no context after the failures
+  GaState old = back->state();
+  old.context.clear();
+  std::string v2 = encode_checkpoint(old);
+  v2 = v2.substr(0, v2.size() - 12);  // drops the empty context (4 bytes) and the checksum (8)
+  v2[8] = static_cast<char>(kCheckpointVersionWithoutContext);
+  core::ByteWriter size;
+  size.u64(v2.size() - 20);  // the payload after magic, version and size
+  v2.replace(12, 8, size.bytes());
+  core::ByteWriter sum;
+  sum.u64(core::fnv1a64(v2));
+  const auto read = decode_checkpoint(v2 + sum.bytes());
+  ASSERT_TRUE(read.ok()) << core::format_all(read.diagnostics());
+  EXPECT_TRUE(read->context.empty());
+  EXPECT_EQ(read->population, old.population);
 }
 
 TEST(Checkpoint, AConsistentlyForgedStateIsStillChecked) {
@@ -150,19 +179,19 @@ TEST(RobotCodec, RoundTripIsBitExact) {
   r.modules[0].phase = 359.99999999999994;
   r.modules[1] = {robot::Kind::elastic, 1e-300, 0, 1, 0, 0, 9, 4, 3};
   r.modules[2] = {robot::Kind::rigid, 90, 0, 1, 0, 1, 5, 0, 1};
-  const auto back = decode_robot(encode_robot(r));
+  const auto back = robot::decode_robot(encode_robot(r));
   ASSERT_TRUE(back.has_value());
   EXPECT_TRUE(robot::identical(*back, r));
   EXPECT_TRUE(std::signbit(back->modules[0].angle));
   // malformed: cut short, or a module hung on a later one
-  const std::string bytes = encode_robot(r);
-  EXPECT_FALSE(decode_robot(std::string_view(bytes).substr(0, bytes.size() - 1)).has_value());
+  const std::string bytes = robot::encode_robot(r);
+  EXPECT_FALSE(robot::decode_robot(std::string_view(bytes).substr(0, bytes.size() - 1)).has_value());
   robot::Robot bad = r;
   bad.modules[1].parent = 2;
-  EXPECT_FALSE(decode_robot(encode_robot(bad)).has_value());
+  EXPECT_FALSE(robot::decode_robot(encode_robot(bad)).has_value());
   bad = r;
   bad.modules[2].orient = 4;
-  EXPECT_FALSE(decode_robot(encode_robot(bad)).has_value());
+  EXPECT_FALSE(robot::decode_robot(encode_robot(bad)).has_value());
 }
 
 }  // namespace
