@@ -139,7 +139,10 @@ void write_actuators(detail::XmlWriter& w, const BodyTree& tree) {
 
 std::string write_mjcf(const BodyTree& tree) {
   const sim::Settings& s = tree.settings;
+  // cubes touch each other with self_friction; the ground's priority makes a cube on the
+  // ground take the ground's friction instead of MuJoCo's larger of the two
   const std::string friction = number(s.friction) + " 0 0";
+  const std::string self_friction = number(s.self_friction) + " 0 0";
   const int ncube = static_cast<int>(tree.rigid.cube_body.size());
   const int ncontact = std::clamp(kContactsPerCube * ncube + kSpareContacts, kMinContacts, kMaxContacts);
   const int nrow =
@@ -154,11 +157,11 @@ std::string write_mjcf(const BodyTree& tree) {
   write_custom(w, tree);
   w.open("default");
   const std::string half = number(s.cube_size / 2);
-  w.leaf("geom", {{"type", "box"}, {"size", half + " " + half + " " + half}, {"condim", "3"}, {"friction", friction}});
+  w.leaf("geom", {{"type", "box"}, {"size", half + " " + half + " " + half}, {"condim", "3"}, {"friction", self_friction}});
   w.leaf("joint", {{"type", "hinge"}, {"limited", "true"}, {"range", number(-core::kPi / 2) + " " + number(core::kPi / 2)}});
   w.close();
   w.open("worldbody");
-  w.leaf("geom", {{"name", "ground"}, {"type", "plane"}, {"size", "0 0 1"}, {"friction", friction}});
+  w.leaf("geom", {{"name", "ground"}, {"type", "plane"}, {"size", "0 0 1"}, {"friction", friction}, {"priority", "1"}});
   write_bodies(w, tree);
   w.close();
   write_actuators(w, tree);

@@ -128,6 +128,7 @@ std::string write_urdf(const BodyTree& tree) {
   w.leaf("adam:simulation", {{"dt", number(s.dt)},
                              {"gravity", number(s.gravity)},
                              {"friction", number(s.friction)},
+                             {"self_friction", number(s.self_friction)},
                              {"settle", number(s.settle)},
                              {"seconds", number(s.seconds)}});
   w.open("material", {{"name", "cube"}});

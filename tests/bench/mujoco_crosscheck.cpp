@@ -79,10 +79,12 @@ MujocoRun run_mujoco(const std::string& xml) {
   const interop::ServoActuator servo{s[0], s[1], s[2], s[3]};
   std::vector<sim::HingeControl> control(static_cast<std::size_t>(m->nu));
   std::vector<int> qadr(static_cast<std::size_t>(m->nu));
+  std::vector<int> vadr(static_cast<std::size_t>(m->nu));
   for (int a = 0; a < m->nu; ++a) {
     const auto o = numeric(m, std::string("oscillator/") + mj_id2name(m, mjOBJ_ACTUATOR, a));
     control[static_cast<std::size_t>(a)] = {robot::Kind::powered, o[3], o[0], o[1], o[2]};
     qadr[static_cast<std::size_t>(a)] = m->jnt_qposadr[m->actuator_trnid[2 * a]];
+    vadr[static_cast<std::size_t>(a)] = m->jnt_dofadr[m->actuator_trnid[2 * a]];
   }
   const double dt = m->opt.timestep;
   const long settle_steps = std::lround(phases[0] / dt);
@@ -93,7 +95,7 @@ MujocoRun run_mujoco(const std::string& xml) {
     const double tau = static_cast<double>(k) * dt - phases[0];
     for (int a = 0; a < m->nu; ++a) {
       const auto i = static_cast<std::size_t>(a);
-      d->ctrl[a] = interop::servo_ctrl(servo, sim::target_angle(control[i], tau), d->qpos[qadr[i]]);
+      d->ctrl[a] = interop::servo_ctrl(servo, sim::target_angle(control[i], tau), d->qpos[qadr[i]], d->qvel[vadr[i]]);
     }
     mj_step(m, d);
     if (k + 1 == settle_steps) com(m, d, x0, y0);

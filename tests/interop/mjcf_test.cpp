@@ -148,6 +148,13 @@ void expect_mujoco_agrees(const TestRobot& t, const sim::Settings& s) {
   ASSERT_GE(ground, 0);
   EXPECT_EQ(m->geom_type[ground], mjGEOM_PLANE);
   EXPECT_EQ(m->geom_friction[3 * ground], s.friction);
+  // cubes touch each other with self_friction, the ground with the ground's (its priority)
+  EXPECT_GT(m->geom_priority[ground], 0);
+  for (int g = 0; g < m->ngeom; ++g) {
+    if (g == ground) continue;
+    EXPECT_EQ(m->geom_friction[3 * g], s.self_friction) << g;
+    EXPECT_EQ(m->geom_priority[g], 0) << g;
+  }
 }
 
 TEST(Mjcf, MujocoAgreesOnEveryExample) {
@@ -198,6 +205,7 @@ TEST(Mjcf, MujocoAgreesUnderOtherSettings) {
   s.dt = 0.005;
   s.gravity = 3.7;
   s.friction = 0.4;
+  s.self_friction = 0.6;
   s.motor_stiffness = 9;
   s.motor_damping = 0.3;
   s.torque_limit = 4;
@@ -226,7 +234,7 @@ TEST(Mjcf, TheExamplesSettleQuietlyInMujoco) {
       for (int a = 0; a < m->nu; ++a) {
         const int j = m->actuator_trnid[2 * a];
         const double angle = d->qpos[m->jnt_qposadr[j]];
-        d->ctrl[a] = servo_ctrl(servo, m->qpos0[m->jnt_qposadr[j]], angle);
+        d->ctrl[a] = servo_ctrl(servo, m->qpos0[m->jnt_qposadr[j]], angle, d->qvel[m->jnt_dofadr[j]]);
       }
       mj_step(m, d);
     }

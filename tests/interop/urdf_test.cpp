@@ -327,6 +327,7 @@ void expect_urdf_agrees(const TestRobot& t, const sim::Settings& s) {
   EXPECT_EQ(urdf.servo.at("kv"), s.motor_damping);
   EXPECT_EQ(urdf.simulation.at("dt"), s.dt);
   EXPECT_EQ(urdf.simulation.at("friction"), s.friction);
+  EXPECT_EQ(urdf.simulation.at("self_friction"), s.self_friction);
 }
 
 TEST(Urdf, TheExamplesPlaceEveryCubeAtItsStartPose) {
