@@ -61,8 +61,9 @@ bool EvaluationFarm::serves() const { return m_mpi && m_mpi->rank() > 0; }
 
 bool EvaluationFarm::under_mpi() const { return m_mpi && m_mpi->size() >= 2; }
 
-evo::EvaluateOne EvaluationFarm::scoring(const sim::Settings& settings) const {
-  return m_evaluator ? m_evaluator(settings) : runs::sim_evaluator(settings);
+evo::EvaluateOne EvaluationFarm::scoring(const runs::RunConfig& config) const {
+  return m_evaluator ? m_evaluator(config.simulation)
+                     : runs::sim_evaluator(config.simulation, config.evolution.robust_evaluations);
 }
 
 int EvaluationFarm::serve(std::ostream& err) {
@@ -78,7 +79,7 @@ int EvaluationFarm::serve(std::ostream& err) {
       err << core::format_all(config.diagnostics());
       return kExitInvalid;
     }
-    m_mpi->plugin().serve_rank(scoring(config->simulation), config->evolution.worker_time_limit);
+    m_mpi->plugin().serve_rank(scoring(*config), config->evolution.worker_time_limit);
   }
 }
 
@@ -99,7 +100,7 @@ int EvaluationFarm::run(const runs::RunConfig& config, const EvaluationWork& wor
   }
   evo::Config pool_config = config.evolution;
   if (m_workers) pool_config.workers = *m_workers;
-  farm::ProcessPool pool(scoring(config.simulation), farm::pool_options(pool_config));
+  farm::ProcessPool pool(scoring(config), farm::pool_options(pool_config));
   return work(pool, pool.workers());
 }
 

@@ -67,7 +67,7 @@ class EvaluationFarm {
 
  private:
   EvaluationFarm(std::optional<int> workers, EvaluatorFactory evaluator);
-  evo::EvaluateOne scoring(const sim::Settings& settings) const;
+  evo::EvaluateOne scoring(const runs::RunConfig& config) const;
 
   std::optional<int> m_workers;
   EvaluatorFactory m_evaluator;

@@ -10,7 +10,7 @@ namespace adam::evo {
 bool operator==(const Config& a, const Config& b) {
   return a.population == b.population && a.iterations == b.iterations && a.crossover_rate == b.crossover_rate &&
          a.mutation == b.mutation && a.genes == b.genes && a.min_random_modules == b.min_random_modules &&
-         a.max_random_modules == b.max_random_modules && a.max_modules == b.max_modules && a.workers == b.workers &&
+         a.max_random_modules == b.max_random_modules && a.max_modules == b.max_modules && a.robust_evaluations == b.robust_evaluations && a.workers == b.workers &&
          a.worker_time_limit == b.worker_time_limit && a.geometry.edge == b.geometry.edge &&
          a.geometry.cube_mass == b.geometry.cube_mass;
 }
@@ -62,6 +62,8 @@ const std::vector<ConfigField>& config_fields() {
        ADAM_WHOLE(max_random_modules)},
       {"min_random_modules", "", "fewest modules of a random robot", 1, 200, true, false, nullptr, "max_random_modules",
        ADAM_WHOLE(min_random_modules)},
+      {"robust_evaluations", "", "episodes per robot: the nominal one and the rest under a perturbed solver seed, heading and friction; the fitness is the least distance",
+       1, 16, true, false, nullptr, nullptr, ADAM_WHOLE(robust_evaluations)},
       {"workers", "", "evaluation processes; 0 = one per core (results do not depend on it)", 0, 256, true, false,
        nullptr, nullptr, ADAM_WHOLE(workers)},
       {"worker_time_limit", "s", "an evaluation taking longer scores 0", 0, 86400, false, true, nullptr, nullptr,

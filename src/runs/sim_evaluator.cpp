@@ -1,13 +1,42 @@
 #include "runs/sim_evaluator.h"
 
+#include <algorithm>
+
+#include "core/bytes.h"
+#include "robot/codec.h"
 #include "sim/episode.h"
 
 namespace adam::runs {
 
-evo::EvaluateOne sim_evaluator(const sim::Settings& settings) {
-  return [settings](const robot::Robot& robot) {
-    const sim::EpisodeResult r = sim::simulate(robot, settings);
-    return evo::Evaluation{r.fitness, r.reason};
+std::uint64_t robot_key(const robot::Robot& robot) {
+  robot::Robot unnamed = robot;
+  unnamed.name.clear();
+  return core::fnv1a64(robot::encode_robot(unnamed));
+}
+
+std::vector<sim::Condition> robust_conditions(const robot::Robot& robot, int evaluations) {
+  std::vector<sim::Condition> out{sim::Condition{}};
+  const std::uint64_t key = evaluations > 1 ? robot_key(robot) : 0;
+  for (int k = 1; k < evaluations; ++k) out.push_back(sim::perturbed_condition(key, k));
+  return out;
+}
+
+evo::EvaluateOne sim_evaluator(const sim::Settings& settings, int robust_evaluations) {
+  return [settings, robust_evaluations](const robot::Robot& robot) {
+    evo::Evaluation worst;
+    bool first = true;
+    for (const sim::Condition& c : robust_conditions(robot, robust_evaluations)) {
+      const sim::EpisodeResult r = sim::simulate(robot, settings, c);
+      // a failed episode fails the robot: nothing is less than it
+      if (!r.reason.empty()) {
+        const std::string name = sim::condition_name(c);
+        const std::string where = name == "nominal" ? r.reason : r.reason + " (under " + name + ")";
+        return evo::Evaluation{0.0, where};
+      }
+      if (first || r.fitness < worst.fitness) worst = evo::Evaluation{r.fitness, ""};
+      first = false;
+    }
+    return worst;
   };
 }
 

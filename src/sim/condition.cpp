@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "core/numbers.h"
+#include "core/rng.h"
 
 namespace adam::sim {
 
@@ -33,6 +34,15 @@ std::string check(const Condition& c) {
   if (c.step_divisor < 1 || c.step_divisor > 64)
     return "step divisor " + std::to_string(c.step_divisor) + " outside [1, 64]";
   return "";
+}
+
+Condition perturbed_condition(std::uint64_t key, int k) {
+  core::Rng rng(core::derive_seed({key, static_cast<std::uint64_t>(k)}));
+  Condition c;
+  c.solver_seed = static_cast<unsigned>(1 + rng.below(1000));
+  c.heading = rng.uniform(0.0, 360.0);
+  c.friction_scale = rng.uniform(0.9, 1.1);
+  return c;
 }
 
 }  // namespace adam::sim

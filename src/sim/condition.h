@@ -6,6 +6,7 @@
 // are closer to the equations than the nominal step. A distance that is a property of
 // the robot survives all of them. Plain data.
 
+#include <cstdint>
 #include <string>
 
 #include "sim/settings.h"
@@ -29,5 +30,11 @@ Settings apply(const Settings& settings, const Condition& c);
 
 /// Empty when `c` is within its ranges, else what is wrong.
 std::string check(const Condition& c);
+
+/// Condition `k` (>= 1) of a robust evaluation keyed by `key`: a solver seed in
+/// [1, 1000], a heading uniform in [0, 360) deg and both frictions scaled by a factor
+/// uniform in [0.9, 1.1], drawn from derive_seed(key, k). The same key and k give the
+/// same condition in every process.
+Condition perturbed_condition(std::uint64_t key, int k);
 
 }  // namespace adam::sim

@@ -103,7 +103,7 @@ TEST(Checkpoint, OtherFilesAndVersionsAreRefusedByName) {
   EXPECT_EQ(refused.diagnostics()[0].message, "cannot resume from this checkpoint: version " +
                                                   std::to_string(kCheckpointVersion + 1) +
                                                   " is not supported (this build reads versions " +
-                                                  std::to_string(kCheckpointVersionWithoutContext) + " and " +
+                                                  std::to_string(kCheckpointVersionWithoutContext) + " to " +
                                                   std::to_string(kCheckpointVersion) + ")");
 }
 
@@ -120,7 +120,8 @@ TEST(Checkpoint, TheContextTravelsAndAVersion2CheckpointStillReads) {
   GaState old = back->state();
   old.context.clear();
   std::string v2 = encode_checkpoint(old);
-  v2 = v2.substr(0, v2.size() - 12);  // drops the empty context (4 bytes) and the checksum (8)
+  // drops the empty context (4 bytes), robust_evaluations (4) and the checksum (8)
+  v2 = v2.substr(0, v2.size() - 16);
   v2[8] = static_cast<char>(kCheckpointVersionWithoutContext);
   core::ByteWriter size;
   size.u64(v2.size() - 20);  // the payload after magic, version and size
@@ -130,6 +131,7 @@ TEST(Checkpoint, TheContextTravelsAndAVersion2CheckpointStillReads) {
   const auto read = decode_checkpoint(v2 + sum.bytes());
   ASSERT_TRUE(read.ok()) << core::format_all(read.diagnostics());
   EXPECT_TRUE(read->context.empty());
+  EXPECT_EQ(read->config.robust_evaluations, 1);  // what a run of that version evaluated with
   EXPECT_EQ(read->population, old.population);
 }
 
@@ -156,6 +158,7 @@ TEST(Checkpoint, EveryConfigFieldSurvives) {
   c.min_random_modules = 3;
   c.max_random_modules = 5;
   c.max_modules = 11;
+  c.robust_evaluations = 3;
   c.workers = 4;
   c.worker_time_limit = 12.5;
   c.geometry = {0.05, 0.2};

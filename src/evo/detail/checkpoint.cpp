@@ -221,6 +221,7 @@ std::string encode_checkpoint(const GaState& s) {
   write_list(payload, s.bests, write_best);
   write_list(payload, s.failures, write_failure);
   payload.str(s.context);
+  payload.i32(s.config.robust_evaluations);
 
   core::ByteWriter out;
   out.raw(kMagic);
@@ -242,9 +243,9 @@ core::Result<GaState> decode_checkpoint(std::string_view bytes, const std::strin
   core::ByteReader header(bytes.substr(kMagic.size(), kHeaderBytes - kMagic.size()));
   const std::uint32_t version = header.u32();
   const std::uint64_t size = header.u64();
-  if (version != kCheckpointVersion && version != kCheckpointVersionWithoutContext)
+  if (version < kCheckpointVersionWithoutContext || version > kCheckpointVersion)
     return refuse("version " + std::to_string(version) + " is not supported (this build reads versions " +
-                  std::to_string(kCheckpointVersionWithoutContext) + " and " + std::to_string(kCheckpointVersion) + ")");
+                  std::to_string(kCheckpointVersionWithoutContext) + " to " + std::to_string(kCheckpointVersion) + ")");
   const std::uint64_t expected = kHeaderBytes + size + kChecksumBytes;
   if (size > bytes.size() || bytes.size() < expected)
     return refuse("it is truncated (" + std::to_string(bytes.size()) + " bytes, the header announces " +
@@ -270,7 +271,8 @@ core::Result<GaState> decode_checkpoint(std::string_view bytes, const std::strin
   s.log = read_list<LogRow>(in, 8, read_row);
   s.bests = read_list<NewBest>(in, 8, read_best);
   s.failures = read_list<Failure>(in, 12, read_failure);
-  if (version >= kCheckpointVersion) s.context = in.str();
+  if (version >= kCheckpointVersionWithoutRobust) s.context = in.str();
+  s.config.robust_evaluations = version >= kCheckpointVersion ? in.i32() : 1;
   if (!in.ok() || !in.at_end()) return refuse("its contents are malformed");
   const core::Diagnostics config_problems = validate(s.config);
   if (!config_problems.empty()) return refuse("its config is invalid: " + config_problems.front().message);

@@ -3,8 +3,9 @@
 //   "ADAMEVO\n"   8 bytes, the magic
 //   version       u32, kCheckpointVersion
 //   size          u64, bytes of the payload
-//   payload       config, counters, population, archive, log, new bests, failures, context
-//                 (version 2 had no context; it is read as empty)
+//   payload       config, counters, population, archive, log, new bests, failures, context,
+//                 robust_evaluations (version 2 had no context, read as empty; versions 2
+//                 and 3 had no robust_evaluations, read as 1: one episode per robot)
 //   checksum      u64, FNV-1a of everything before it
 // Doubles are stored as bit patterns, so a restored run continues bit for bit. Anything
 // that does not check out (magic, version, size, checksum, then the contents) is refused
@@ -19,7 +20,8 @@
 
 namespace adam::evo {
 
-inline constexpr std::uint32_t kCheckpointVersion = 3;
+inline constexpr std::uint32_t kCheckpointVersion = 4;
+inline constexpr std::uint32_t kCheckpointVersionWithoutRobust = 3;
 inline constexpr std::uint32_t kCheckpointVersionWithoutContext = 2;
 
 std::string encode_checkpoint(const GaState& state);
