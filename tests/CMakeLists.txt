@@ -58,7 +58,7 @@ adam_test(media_tests media/scene_test.cpp media/movie_test.cpp)
 
 set(ADAM_TEST_LIBS adam_runs)
 adam_test(runs_tests runs/config_test.cpp runs/saved_robots_test.cpp runs/experiment_test.cpp
-  runs/summary_runs_test.cpp)
+  runs/summary_runs_test.cpp runs/sim_evaluator_test.cpp)
 
 # the app tests read pictures back with video/png.h; their in-process commands open the
 # plugins beside the test executable
@@ -66,7 +66,7 @@ set(ADAM_TEST_LIBS adam_app adam_media ${OpenCV_LIBS})
 adam_test(app_tests app/cli_test.cpp app/examples_test.cpp app/simulate_test.cpp
   app/fuzz_replay_test.cpp fuzz/checks.cpp layering_test.cpp docs_test.cpp
   app/render_command_test.cpp app/evolve_test.cpp app/mpi_test.cpp app/faults_test.cpp app/hardening_test.cpp
-  app/startup_test.cpp)
+  app/startup_test.cpp app/verify_test.cpp)
 add_dependencies(app_tests adam adam_with_faults adam_test_plugins)
 
 set(ADAM_TEST_LIBS adam_sim adam_script)
@@ -79,7 +79,7 @@ target_link_libraries(sim_tests PRIVATE PkgConfig::ODE)
 if(NOT ADAM_SANITIZE AND NOT ADAM_FUZZ)
   find_package(benchmark REQUIRED)
   add_executable(bench_sim bench/sim_bench.cpp)
-  target_link_libraries(bench_sim PRIVATE adam_flags adam_sim adam_script PkgConfig::ODE benchmark::benchmark)
+  target_link_libraries(bench_sim PRIVATE adam_flags adam_sim adam_script adam_runs PkgConfig::ODE benchmark::benchmark)
   target_compile_definitions(bench_sim PRIVATE ADAM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   add_executable(bench_physics bench/physics_study.cpp)
   target_link_libraries(bench_physics PRIVATE adam_flags adam_sim adam_script)

@@ -8,6 +8,7 @@ add_library(adam_app STATIC
   cmd_check.cpp
   cmd_fmt.cpp
   cmd_simulate.cpp
+  cmd_verify.cpp
   cmd_evolve.cpp
   cmd_render.cpp
   cmd_report.cpp

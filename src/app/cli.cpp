@@ -76,6 +76,21 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
   auto* sim_cmd = app.add_subcommand("simulate", "Simulate a robot; print the distance it travels, record a movie");
   add_simulate_options(*sim_cmd, simulate);
 
+  VerifyOptions verify;
+  auto* verify_cmd = app.add_subcommand(
+      "verify", "Simulate a robot again under reference physics; print each distance's ratio and robust or fragile");
+  verify_cmd->add_option("robot", verify.robot, "Robot script (.adam; - for standard input)")
+      ->required()
+      ->check(path_validator());
+  verify_cmd->add_option("--config", verify.config, "Config file (TOML) whose [simulation] section sets the physics")
+      ->check(path_validator());
+  verify_cmd->add_flag("--json", verify.json, "Print the verification as one JSON object");
+  verify_cmd->footer(
+      "Conditions: ODE's exact solver (robots of at most 12 bodies), a quarter of the step, solver seeds 1-3, "
+      "friction x0.9 and x1.1, a heading of 45 deg. A condition agrees when its distance is within a factor 0.75 "
+      "of the nominal one either way, or within 2 cm of it; the robot is robust when all agree, else fragile. "
+      "Exit 0 either way, 1 for bad input.");
+
   EvolveOptions evolve;
   evolve.evaluator = std::move(evaluator);
   auto* evo_cmd = app.add_subcommand("evolve", "Co-evolve robots' bodies and controllers; write a run folder");
@@ -156,6 +171,7 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
   if (check_cmd->parsed()) return run_check(check, out, err);
   if (fmt_cmd->parsed()) return run_fmt(fmt, out, err);
   if (sim_cmd->parsed()) return run_simulate(simulate, out, err);
+  if (verify_cmd->parsed()) return run_verify(verify, out, err);
   if (evo_cmd->parsed()) return run_evolve(evolve, out, err);
   if (exp_cmd->parsed()) return run_experiment(experiment, out, err);
   if (summary_cmd->parsed()) return run_summary(summary, out, err);

@@ -10,6 +10,7 @@
 #include "app/progress.h"
 #include "core/numbers.h"
 #include "runs/config.h"
+#include "runs/run_files.h"
 #include "runs/run_session.h"
 
 namespace adam::app {
@@ -58,8 +59,10 @@ int evolve(runs::RunSession& s, evo::Evaluator& pool, int workers, const EvolveO
     s.set_baselines(std::move(measured).value());
   }
   const std::string baselines = baseline_text(s.record());
-  progress.say((fresh ? "evolving into " : "resuming ") + s.dir() + " (" + std::to_string(workers) +
-               " workers; baselines: " + baselines + ")");
+  const int episodes = s.config().evolution.robust_evaluations;
+  progress.say((fresh ? "evolving into " : "resuming ") + s.dir() + " (" + std::to_string(workers) + " workers; " +
+               std::to_string(episodes) + (episodes == 1 ? " episode" : " episodes") +
+               " per robot; baselines: " + baselines + ")");
 
   // the loop: save after every iteration, stop cleanly when asked
   const evo::Evolution& run = s.evolution();
@@ -83,6 +86,24 @@ int evolve(runs::RunSession& s, evo::Evaluator& pool, int workers, const EvolveO
       return 128 + InterruptGuard::signal_number();
     }
   }
+  // the hall of fame simulated again under reference physics (sim::verify): run.json and
+  // the report say which robots' distances belong to them
+  const auto famous = run.top(runs::kHallOfFame);
+  progress.say("verifying the hall of fame (" + std::to_string(famous.size()) + " robots)");
+  std::vector<runs::FameVerdict> verdicts;
+  for (const evo::Individual* ind : famous) {
+    verdicts.push_back(runs::verify_fame(*ind, static_cast<int>(verdicts.size()) + 1, s.config().simulation));
+    if (InterruptGuard::interrupted()) {
+      err << "adam: " << interrupt_name(InterruptGuard::signal_number())
+          << " while verifying the hall of fame; the checkpoint is saved. Resume with:\n"
+          << "  adam evolve --resume " << s.dir() << "\n";
+      return 128 + InterruptGuard::signal_number();
+    }
+  }
+  int robust = 0;
+  for (const auto& v : verdicts) robust += v.robust ? 1 : 0;
+  progress.say("hall of fame: " + std::to_string(robust) + " of " + std::to_string(verdicts.size()) + " robust");
+  s.set_hall_of_fame(std::move(verdicts));
   if (auto saved = s.finish(); !saved) {
     progress.finish();
     err << core::format_all(saved.diagnostics())

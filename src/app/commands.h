@@ -43,9 +43,18 @@ struct SimulateOptions {
 };
 int run_simulate(const SimulateOptions& options, std::ostream& out, std::ostream& err);
 
-/// Makes the function that scores one robot under a run's settings; empty means
-/// runs::sim_evaluator (a caller may wrap it, e.g. to inject faults).
-using EvaluatorFactory = std::function<evo::EvaluateOne(const sim::Settings&)>;
+struct VerifyOptions {
+  std::string robot;
+  std::string config;  ///< TOML file with a [simulation] section; empty = defaults
+  bool json = false;
+};
+/// Exit 0 whether the robot is robust or fragile; 1 only for bad input.
+int run_verify(const VerifyOptions& options, std::ostream& out, std::ostream& err);
+
+/// Makes the function that scores one robot under a run's settings and its
+/// evolution.robust_evaluations; empty means runs::sim_evaluator (a caller may wrap it,
+/// e.g. to inject faults).
+using EvaluatorFactory = std::function<evo::EvaluateOne(const sim::Settings&, int robust_evaluations)>;
 
 struct EvolveOptions {
   std::string config;           ///< TOML config; empty = defaults

@@ -62,8 +62,8 @@ bool EvaluationFarm::serves() const { return m_mpi && m_mpi->rank() > 0; }
 bool EvaluationFarm::under_mpi() const { return m_mpi && m_mpi->size() >= 2; }
 
 evo::EvaluateOne EvaluationFarm::scoring(const runs::RunConfig& config) const {
-  return m_evaluator ? m_evaluator(config.simulation)
-                     : runs::sim_evaluator(config.simulation, config.evolution.robust_evaluations);
+  const int episodes = config.evolution.robust_evaluations;
+  return m_evaluator ? m_evaluator(config.simulation, episodes) : runs::sim_evaluator(config.simulation, episodes);
 }
 
 int EvaluationFarm::serve(std::ostream& err) {

@@ -141,6 +141,12 @@ class ReportBuilder {
       card.born = ind.born;
       card.made_by = std::string(evo::operator_name(ind.op));
       card.modules = static_cast<int>(ind.robot.modules.size());
+      for (const auto& v : m_f.record.hall_of_fame)
+        if (v.rank == r + 1 && v.id == ind.id) {
+          card.verdict = v.robust ? "robust" : "fragile";
+          card.worst_ratio = v.worst_ratio;
+          card.worst_condition = v.worst_condition;
+        }
       const std::string rank = std::to_string(r + 1);
       if (auto s = still(*camera, "fame_" + rank, ind.robot, "robot " + std::to_string(ind.id) + " at rest", card.still);
           !s)

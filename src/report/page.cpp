@@ -170,6 +170,15 @@ Data hall_of_fame(const ReportData& r) {
     c.set("modules", std::to_string(f.modules));
     c.set("still", picture(f.still));
     c.set("script_file", f.script_file);
+    if (f.verdict.empty()) {
+      c.set("verify", Data(false));
+    } else {
+      Data v;
+      v.set("verdict", f.verdict);
+      v.set("worst_ratio", fixed(f.worst_ratio, 2));
+      v.set("worst_condition", f.worst_condition);
+      c.set("verify", v);
+    }
     cards.push_back(c);
   }
   return cards;

@@ -93,6 +93,10 @@ struct FameCard {
   int modules = 0;
   Picture still;
   std::string script_file;
+  // sim::verify at the end of the run (run.json); verdict empty for a run without it
+  std::string verdict;          ///< "robust" or "fragile"
+  double worst_ratio = 0.0;     ///< in [0, 1]
+  std::string worst_condition;
 };
 
 struct FailureRow {

@@ -16,7 +16,8 @@ add_library(adam_runs STATIC
   baselines.cpp
   sim_evaluator.cpp
   trajectory_csv.cpp
-  episode_json.cpp)
+  episode_json.cpp
+  verification_json.cpp)
 find_package(tomlplusplus REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 target_link_libraries(adam_runs PUBLIC adam_script adam_sim adam_evo

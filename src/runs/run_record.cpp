@@ -4,8 +4,14 @@
 
 #include "core/version.h"
 #include "runs/run_files.h"
+#include "sim/verify.h"
 
 namespace adam::runs {
+
+FameVerdict verify_fame(const evo::Individual& individual, int rank, const sim::Settings& settings) {
+  const sim::Verification v = sim::verify(individual.robot, settings);
+  return {rank, individual.id, individual.fitness, v.robust, v.worst_ratio, v.worst_condition};
+}
 
 std::string run_json(const evo::Evolution& run, const RunRecord& record) {
   const auto& state = run.state();
@@ -17,6 +23,7 @@ std::string run_json(const evo::Evolution& run, const RunRecord& record) {
   j["version"] = core::version();
   j["machine"] = {{"hostname", machine.hostname}, {"cpus", machine.cpus}, {"system", machine.system}};
   j["workers"] = clock.workers;
+  j["robust_evaluations"] = state.config.robust_evaluations;
   j["started"] = clock.started;
   j["ended"] = clock.ended.empty() ? nlohmann::json(nullptr) : nlohmann::json(clock.ended);
   j["sessions"] = clock.sessions;
@@ -32,6 +39,19 @@ std::string run_json(const evo::Evolution& run, const RunRecord& record) {
   nlohmann::json b = nlohmann::json::object();
   for (const auto& base : record.baselines) b[base.name] = {{"fitness", base.fitness}, {"failure", base.failure}};
   j["baselines"] = b;
+  if (!record.hall_of_fame.empty()) {
+    nlohmann::json fame = nlohmann::json::array();
+    for (const auto& f : record.hall_of_fame)
+      fame.push_back({{"rank", f.rank},
+                      {"id", f.id},
+                      {"fitness", f.fitness},
+                      {"file", fame_file(f.rank, f.id)},
+                      {"verify",
+                       {{"verdict", f.robust ? "robust" : "fragile"},
+                        {"worst_ratio", f.worst_ratio},
+                        {"worst_condition", f.worst_condition}}}});
+    j["hall_of_fame"] = fame;
+  }
   if (!state.bests.empty()) {
     const auto& best = state.bests.back();
     j["best"] = {{"id", best.id},
@@ -49,6 +69,17 @@ core::Result<RunRecord> parse_run_json(const std::string& text, const std::strin
     r.config_name = j.at("config").get<std::string>();
     for (const auto& [name, b] : j.at("baselines").items())
       r.baselines.push_back({name, b.at("fitness").get<double>(), b.at("failure").get<std::string>()});
+    if (j.contains("hall_of_fame"))
+      for (const auto& f : j.at("hall_of_fame")) {
+        const auto& v = f.at("verify");
+        const std::string verdict = v.at("verdict").get<std::string>();
+        if (verdict != "robust" && verdict != "fragile")
+          return core::error_at(file, 0, 0, "cannot read the run's record: verdict '" + verdict +
+                                                "' is neither robust nor fragile");
+        r.hall_of_fame.push_back({f.at("rank").get<int>(), f.at("id").get<std::uint64_t>(),
+                                  f.at("fitness").get<double>(), verdict == "robust",
+                                  v.at("worst_ratio").get<double>(), v.at("worst_condition").get<std::string>()});
+      }
     r.clock.started = j.at("started").get<std::string>();
     r.clock.sessions = j.at("sessions").get<int>();
     r.clock.ended = j.at("ended").is_string() ? j["ended"].get<std::string>() : "";

@@ -9,6 +9,7 @@
 #include "core/machine.h"
 #include "core/result.h"
 #include "evo/evolution.h"
+#include "sim/settings.h"
 
 namespace adam::runs {
 
@@ -27,9 +28,23 @@ struct RunClock {
   int sessions = 1;           ///< 1 + times the run was resumed
 };
 
+/// What sim::verify found for one robot of the hall of fame, at the end of the run.
+struct FameVerdict {
+  int rank = 0;                 ///< 1 is the best
+  std::uint64_t id = 0;
+  double fitness = 0.0;         ///< m, its fitness in the run
+  bool robust = false;          ///< "robust" or "fragile" in run.json
+  double worst_ratio = 0.0;     ///< sim::Verification::worst_ratio, in [0, 1]
+  std::string worst_condition;  ///< the condition of the worst ratio
+};
+
+/// sim::verify of the run's robot of `rank` under the run's settings.
+FameVerdict verify_fame(const evo::Individual& individual, int rank, const sim::Settings& settings);
+
 struct RunRecord {
   std::string config_name;  ///< the config file's stem ("demo")
   std::vector<BaselineResult> baselines;
+  std::vector<FameVerdict> hall_of_fame;  ///< the hall of fame verified, best first; empty before the end
   RunClock clock;
   // what run.json says of who made it; written from this process and this machine
   std::string version;

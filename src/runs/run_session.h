@@ -44,6 +44,9 @@ class RunSession {
   bool needs_baselines() const { return m_record.baselines.empty(); }
   void set_baselines(std::vector<BaselineResult> baselines) { m_record.baselines = std::move(baselines); }
 
+  /// The hall of fame verified (verify_fame), for run.json; finish() writes it.
+  void set_hall_of_fame(std::vector<FameVerdict> verdicts) { m_record.hall_of_fame = std::move(verdicts); }
+
   /// The evaluators this session uses, for run.json.
   void set_workers(int workers) { m_record.clock.workers = workers; }
 

@@ -40,8 +40,9 @@ Condition perturbed_condition(std::uint64_t key, int k) {
   core::Rng rng(core::derive_seed({key, static_cast<std::uint64_t>(k)}));
   Condition c;
   c.solver_seed = static_cast<unsigned>(1 + rng.below(1000));
-  c.heading = rng.uniform(0.0, 360.0);
-  c.friction_scale = rng.uniform(0.9, 1.1);
+  // whole tenths of a degree and thousandths of friction: short names, no lost meaning
+  c.heading = static_cast<double>(rng.below(3600)) / 10.0;
+  c.friction_scale = static_cast<double>(900 + rng.below(201)) / 1000.0;
   return c;
 }
 

@@ -32,8 +32,8 @@ Settings apply(const Settings& settings, const Condition& c);
 std::string check(const Condition& c);
 
 /// Condition `k` (>= 1) of a robust evaluation keyed by `key`: a solver seed in
-/// [1, 1000], a heading uniform in [0, 360) deg and both frictions scaled by a factor
-/// uniform in [0.9, 1.1], drawn from derive_seed(key, k). The same key and k give the
+/// [1, 1000], a heading in [0, 360) deg (whole tenths) and both frictions scaled by a
+/// factor in [0.9, 1.1] (whole thousandths), uniform, drawn from derive_seed(key, k). The same key and k give the
 /// same condition in every process.
 Condition perturbed_condition(std::uint64_t key, int k);
 

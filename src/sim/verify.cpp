@@ -36,7 +36,10 @@ Verification verify(const robot::Robot& robot, const Settings& settings) {
     const double closeness = r.ratio > 0 ? std::min(r.ratio, 1.0 / r.ratio) : 0.0;
     const bool near = std::fabs(e.fitness - v.nominal) < kAgreeDistance;
     r.agrees = e.stop == Stop::completed && nominal.stop == Stop::completed && (near || closeness >= kRobustRatio);
-    v.worst_ratio = std::min(v.worst_ratio, closeness);
+    if (v.worst_condition.empty() || closeness < v.worst_ratio) {
+      v.worst_ratio = closeness;
+      v.worst_condition = r.name;
+    }
     if (!r.agrees && (v.robust || closeness < worst_breaking)) {
       v.robust = false;
       worst_breaking = closeness;

@@ -49,6 +49,7 @@ struct Verification {
   /// whatever its ratio)
   bool robust = true;
   std::string broken_by;  ///< the name of the worst condition that disagrees; empty when robust
+  std::string worst_condition;  ///< the name of the condition with the worst ratio (the first of equals)
 };
 
 /// Simulates `robot` (which must be valid) under Condition{} and every reference condition.

@@ -33,9 +33,9 @@ Fault fault_from_environment() {
   return {};
 }
 
-adam::evo::EvaluateOne faulty(const adam::sim::Settings& settings) {
+adam::evo::EvaluateOne faulty(const adam::sim::Settings& settings, int robust_evaluations) {
   const Fault fault = fault_from_environment();
-  const adam::evo::EvaluateOne real = adam::runs::sim_evaluator(settings);
+  const adam::evo::EvaluateOne real = adam::runs::sim_evaluator(settings, robust_evaluations);
   return [fault, real](const adam::robot::Robot& robot) {
     if (fault.kind != Fault::none && robot.modules.size() == fault.modules) {
       if (fault.kind == Fault::crash) {

@@ -11,6 +11,9 @@
 
 #include "core/numbers.h"
 #include "evo/evolution.h"
+#include "runs/config.h"
+#include "runs/sim_evaluator.h"
+#include "script/script.h"
 #include "support/run_folder.h"
 
 namespace adam::app {
@@ -59,6 +62,20 @@ TEST_F(Evolve, WritesACompleteRunFolder) {
   EXPECT_GT(j["baselines"]["quadruped"]["fitness"].get<double>(), 0);
   EXPECT_FALSE(j["ended"].is_null());
   EXPECT_EQ(j["machine"]["cpus"].get<int>() > 0, true);
+  EXPECT_EQ(j["robust_evaluations"], 2);
+  // the hall of fame verified: one verdict per robot, in the shape the report reads
+  ASSERT_EQ(j["hall_of_fame"].size(), 10u);
+  for (std::size_t i = 0; i < 10; ++i) {
+    const auto& f = j["hall_of_fame"][i];
+    EXPECT_EQ(f["rank"], i + 1);
+    EXPECT_TRUE(fs::exists(dir + "/" + f["file"].get<std::string>())) << f["file"];
+    const auto& v = f["verify"];
+    ASSERT_EQ(v.size(), 3u) << v.dump();
+    EXPECT_TRUE(v["verdict"] == "robust" || v["verdict"] == "fragile") << v.dump();
+    EXPECT_GE(v["worst_ratio"].get<double>(), 0);
+    EXPECT_LE(v["worst_ratio"].get<double>(), 1);
+    EXPECT_FALSE(v["worst_condition"].get<std::string>().empty());
+  }
   // the config as run: every key written out, reading back the same
   const std::string written = read_file(dir + "/config.toml");
   EXPECT_NE(written.find("population = 10"), std::string::npos);
@@ -122,9 +139,34 @@ TEST_F(Evolve, SavedBestReSimulatesToItsLoggedFitness) {
   const auto at = text.find("# fitness ") + 10;
   const double logged = *core::parse_double(text.substr(at, text.find(' ', at) - at));
   EXPECT_EQ(logged, j["best"]["fitness"].get<double>());
+  // the fitness is the least of robust_evaluations episodes, the nominal one among them
+  const auto config = runs::load_config(dir + "/config.toml");
+  ASSERT_TRUE(config.ok());
+  ASSERT_EQ(config->evolution.robust_evaluations, 2);
   ASSERT_EQ(run_adam({"simulate", best, "--config", dir + "/config.toml", "--json"}, tmp / "sim.log"), 0);
   const auto sim = nlohmann::json::parse(read_file(tmp / "sim.log"));
-  const double again = sim["fitness"].get<double>();
+  EXPECT_GE(sim["fitness"].get<double>(), logged);
+  const auto robot = script::load(text, best, {config->simulation.cube_size, config->simulation.cube_mass});
+  ASSERT_TRUE(robot.ok());
+  const double again = runs::sim_evaluator(config->simulation, 2)(robot->robot).fitness;
+  EXPECT_EQ(std::memcmp(&again, &logged, sizeof(double)), 0) << again << " vs " << logged;
+}
+
+TEST_F(Evolve, OneRobustEvaluationIsTheNominalEpisode) {
+  std::string one = kTinyConfig;
+  one.replace(one.find("workers = 2\n"), 12, "workers = 2\nrobust_evaluations = 1\n");
+  write_file(tmp / "one.toml", one);
+  const std::string dir = tmp / "one";
+  ASSERT_EQ(run_adam({"evolve", tmp / "one.toml", "--out", dir, "--quiet", "--no-report"}, tmp / "one.log"), 0)
+      << read_file(tmp / "one.log");
+  const auto j = nlohmann::json::parse(read_file(dir + "/run.json"));
+  EXPECT_EQ(j["robust_evaluations"], 1);
+  const std::string best = dir + "/" + j["best"]["file"].get<std::string>();
+  const std::string text = read_file(best);
+  const auto at = text.find("# fitness ") + 10;
+  const double logged = *core::parse_double(text.substr(at, text.find(' ', at) - at));
+  ASSERT_EQ(run_adam({"simulate", best, "--config", dir + "/config.toml", "--json"}, tmp / "sim.log"), 0);
+  const double again = nlohmann::json::parse(read_file(tmp / "sim.log"))["fitness"].get<double>();
   EXPECT_EQ(std::memcmp(&again, &logged, sizeof(double)), 0) << again << " vs " << logged;
 }
 

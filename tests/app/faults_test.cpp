@@ -45,7 +45,8 @@ TEST_F(Faults, PhysicsThatBlowsUpScoresZeroWithItsReason) {
   ASSERT_EQ(run_adam({"evolve", tmp / "wild.toml", "--out", tmp / "wild", "--quiet", "--no-report"}, tmp / "wild.log"), 0)
       << read_file(tmp / "wild.log");
   const std::string failures = read_file(tmp / "wild/failures.csv");
-  EXPECT_NE(failures.find("m/s (limit 50 m/s)"), std::string::npos) << failures;
+  // the servo's torque is bounded, so the hinges fly past their stops before a body is fast
+  EXPECT_NE(failures.find("degrees, past its 90 degree stop at t = "), std::string::npos) << failures;
   const auto j = nlohmann::json::parse(read_file(tmp / "wild/run.json"));
   EXPECT_TRUE(j["finished"].get<bool>());
   EXPECT_GT(j["failed_evaluations"].get<int>(), 10);

@@ -3,7 +3,8 @@
 // docs/physics.md (dt 0.01 and the servo, contacts and stops of then), side by side in one
 // run; and the same ODE bodies stepped by a bare loop (ODE's own plane and box contacts,
 // QuickStep, motor targets set inline), for the examples and a 20-module snake, with
-// dWorldStep instead of QuickStep too. Counters: rtf = simulated seconds per wall second,
+// dWorldStep instead of QuickStep too; and whole evaluations as the evolution makes them
+// (robust_evaluations episodes each, one under the earlier defaults). Counters: rtf = simulated seconds per wall second,
 // steps = physics steps per wall second, evals = 11 s episodes per wall second.
 
 #include <benchmark/benchmark.h>
@@ -13,7 +14,9 @@
 #include <fstream>
 #include <sstream>
 
+#include "evo/config.h"
 #include "robot/assemble.h"
+#include "runs/sim_evaluator.h"
 #include "script/script.h"
 #include "sim/detail/world.h"
 #include "sim/episode.h"
@@ -90,6 +93,18 @@ void episodes(benchmark::State& state, const sim::Settings& settings) {
 void BM_AdamEpisode(benchmark::State& state) { episodes(state, sim::Settings{}); }
 void BM_AdamEpisodeEarlierDefaults(benchmark::State& state) { episodes(state, earlier_defaults()); }
 
+// what the evolution pays per robot: runs::sim_evaluator, robust_evaluations episodes
+void evaluations(benchmark::State& state, const sim::Settings& settings, int robust_evaluations) {
+  const robot::Robot robot = robot_for(static_cast<int>(state.range(0)));
+  const evo::EvaluateOne evaluate = runs::sim_evaluator(settings, robust_evaluations);
+  for (auto _ : state) benchmark::DoNotOptimize(evaluate(robot).fitness);
+  state.SetLabel(name_for(static_cast<int>(state.range(0))));
+  state.counters["evals"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+
+void BM_AdamEvaluation(benchmark::State& state) { evaluations(state, sim::Settings{}, evo::Config{}.robust_evaluations); }
+void BM_AdamEvaluationEarlierDefaults(benchmark::State& state) { evaluations(state, earlier_defaults(), 1); }
+
 struct Bare {
   dWorldID world;
   dJointGroupID contacts;
@@ -161,6 +176,8 @@ void BM_BareWorldStep(benchmark::State& state) { bare_loop(state, false); }
 // the episode is timed whole (world built and all); the bare loop only while it steps
 BENCHMARK(BM_AdamEpisode)->DenseRange(0, 5)->UseRealTime()->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_AdamEpisodeEarlierDefaults)->DenseRange(0, 5)->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_AdamEvaluation)->DenseRange(0, 5)->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_AdamEvaluationEarlierDefaults)->DenseRange(0, 5)->UseRealTime()->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_BareQuickStep)->DenseRange(0, 5)->UseManualTime()->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_BareWorldStep)->Arg(1)->Arg(5)->UseManualTime()->Unit(benchmark::kMillisecond);
 

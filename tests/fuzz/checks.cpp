@@ -45,7 +45,9 @@ std::string check_simulation(const std::uint8_t* data, std::size_t size) {
     if (r.fitness != 0.0) return "a stopped episode with a fitness";
     return {};
   }
-  if (r.steps != 100) return "a completed episode of " + std::to_string(r.steps) + " steps, not 100";
+  const long expected = std::lround((settings.settle + settings.seconds) / settings.dt);
+  if (r.steps != expected)
+    return "a completed episode of " + std::to_string(r.steps) + " steps, not " + std::to_string(expected);
   if (r.fitness != r.distance) return "a completed episode whose fitness is not its distance";
   if (!r.final_com.allFinite() || !r.start_com.allFinite()) return "a centre of mass that is not finite";
   return {};

@@ -67,7 +67,8 @@ ReportData sample() {
   for (int r = 1; r <= 5; ++r)
     d.hall_of_fame.push_back({r, static_cast<std::uint64_t>(100 + r), 1.3 - 0.1 * r, 10 * r, "mutation", 3,
                               pic("stills/fame_" + std::to_string(r) + ".png"),
-                              "robots/fame_" + std::to_string(r) + ".adam"});
+                              "robots/fame_" + std::to_string(r) + ".adam",
+                              r == 2 ? "fragile" : "robust", r == 2 ? 0.412 : 0.9, r == 2 ? "exact solver" : "seed 2"});
   d.lineage = {{1794, {1646}, evo::Operator::mutation, 44, 1.2657},
                {1646, {1343, 1591}, evo::Operator::crossover_mutation, 41, 1.18},
                {1343, {}, evo::Operator::random, 0, 0.2}};
@@ -117,6 +118,19 @@ TEST(Page, LinksEveryPictureAndFile) {
   EXPECT_EQ(doc.count("//a[@href='robots/best_1794.adam']"), 1u);
   EXPECT_EQ(doc.count("//link[@rel='stylesheet'][@href='style.css']"), 1u);
   for (const auto& alt : doc.values("//img/@alt")) EXPECT_FALSE(alt.empty());
+}
+
+TEST(Page, EachFamousRobotShowsItsVerdictAndWorstRatio) {
+  XmlDocument doc(render(sample()));
+  const auto verdicts = doc.values("//section[@id='fame']//li/p[contains(@class,'verdict')]");
+  ASSERT_EQ(verdicts.size(), 5u);
+  EXPECT_EQ(verdicts[0], "robust \u00b7 worst ratio 0.90 (seed 2)");
+  EXPECT_EQ(verdicts[1], "fragile \u00b7 worst ratio 0.41 (exact solver)");
+  EXPECT_EQ(doc.count("//section[@id='fame']//p[@class='verdict fragile']"), 1u);
+  // a run without verdicts (made before verification) shows none
+  ReportData old = sample();
+  for (auto& f : old.hall_of_fame) f.verdict.clear();
+  EXPECT_EQ(XmlDocument(render(old)).count("//section[@id='fame']//p[contains(@class,'verdict')]"), 0u);
 }
 
 TEST(Page, ListsTheLineageNewestFirst) {

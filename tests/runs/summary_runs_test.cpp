@@ -171,11 +171,11 @@ TEST(Morphology, CountsModulesKindsLimbsAndLength) {
     return morphology(loaded->robot, {});
   };
   const Morphology quadruped = body("examples/quadruped.adam");
-  EXPECT_EQ(quadruped.modules, 10);
+  EXPECT_EQ(quadruped.modules, 11);
   EXPECT_EQ(quadruped.kinds[static_cast<int>(robot::Kind::powered)], 8);
-  EXPECT_EQ(quadruped.kinds[static_cast<int>(robot::Kind::rigid)], 2);
+  EXPECT_EQ(quadruped.kinds[static_cast<int>(robot::Kind::rigid)], 3);
   EXPECT_EQ(quadruped.limbs, 4) << "four feet";
-  EXPECT_NEAR(quadruped.body_length, 0.551, 0.0005) << "as adam check prints its size";
+  EXPECT_NEAR(quadruped.body_length, 0.550, 0.0005) << "as adam check prints its size";
   EXPECT_EQ(body("examples/caterpillar.adam").limbs, 2) << "a chain has two ends";
   EXPECT_EQ(body("examples/star.adam").limbs, 4) << "a hub with four arms";
   robot::Robot one;

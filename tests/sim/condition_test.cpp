@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <set>
 
 #include "script/script.h"
 #include "sim/episode.h"
@@ -81,6 +82,38 @@ TEST(Condition, HeadingTurnsTheRobotOnTheGround) {
   const core::Vec3 da = a.final_com - a.start_com, db = b.final_com - b.start_com;
   const core::Vec3 turned(-da.y(), da.x(), 0);
   EXPECT_GT(turned.normalized().dot(db.cwiseProduct(core::Vec3(1, 1, 0)).normalized()), 0.98);
+}
+
+TEST(Condition, PerturbedConditionsAreDrawnFromTheKeyWithinTheirRanges) {
+  std::set<unsigned> seeds;
+  double lo_heading = 360, hi_heading = 0, lo_friction = 2, hi_friction = 0;
+  for (int k = 1; k <= 2000; ++k) {
+    const Condition c = perturbed_condition(12345, k);
+    EXPECT_EQ(check(c), "");
+    EXPECT_FALSE(c.exact_solver);
+    EXPECT_EQ(c.step_divisor, 1);
+    EXPECT_GE(c.solver_seed, 1u);
+    EXPECT_LE(c.solver_seed, 1000u);
+    seeds.insert(c.solver_seed);
+    lo_heading = std::min(lo_heading, c.heading);
+    hi_heading = std::max(hi_heading, c.heading);
+    lo_friction = std::min(lo_friction, c.friction_scale);
+    hi_friction = std::max(hi_friction, c.friction_scale);
+    // the same key and k give the same condition, another key another one
+    const Condition again = perturbed_condition(12345, k);
+    EXPECT_EQ(condition_name(again), condition_name(c));
+  }
+  EXPECT_GT(seeds.size(), 800u);
+  EXPECT_GE(lo_heading, 0);
+  EXPECT_LT(lo_heading, 5);
+  EXPECT_LT(hi_heading, 360);
+  EXPECT_GT(hi_heading, 355);
+  EXPECT_GE(lo_friction, 0.9);
+  EXPECT_LT(lo_friction, 0.905);
+  EXPECT_LE(hi_friction, 1.1);
+  EXPECT_GT(hi_friction, 1.095);
+  EXPECT_NE(condition_name(perturbed_condition(12345, 1)), condition_name(perturbed_condition(12346, 1)));
+  EXPECT_NE(condition_name(perturbed_condition(12345, 1)), condition_name(perturbed_condition(12345, 2)));
 }
 
 }  // namespace

@@ -1,0 +1,88 @@
+// The evaluator the evolution uses: with robust_evaluations = K the least distance of the
+// nominal episode and K-1 perturbed ones, drawn from the robot's content alone.
+
+#include "runs/sim_evaluator.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "script/script.h"
+#include "sim/episode.h"
+#include "support/files.h"
+
+namespace adam::runs {
+namespace {
+
+robot::Robot example(const std::string& name) {
+  auto r = script::load(testing::read_file(testing::source_path("examples/" + name + ".adam")), name);
+  EXPECT_TRUE(r.ok());
+  return r.ok() ? r->robot : robot::Robot{};
+}
+
+sim::Settings short_settings() {
+  sim::Settings s;
+  s.seconds = 2;
+  s.settle = 0.5;
+  return s;
+}
+
+TEST(SimEvaluator, OneEvaluationIsTheNominalEpisode) {
+  const robot::Robot robot = example("snake");
+  const auto e = sim_evaluator(short_settings(), 1)(robot);
+  EXPECT_EQ(e.fitness, sim::simulate(robot, short_settings()).fitness);
+  EXPECT_EQ(e.failure, "");
+  ASSERT_EQ(robust_conditions(robot, 1).size(), 1u);
+  EXPECT_EQ(sim::condition_name(robust_conditions(robot, 1)[0]), "nominal");
+}
+
+TEST(SimEvaluator, KEvaluationsScoreTheLeastOfTheirDistances) {
+  const robot::Robot robot = example("snake");
+  const auto conditions = robust_conditions(robot, 4);
+  ASSERT_EQ(conditions.size(), 4u);
+  EXPECT_EQ(sim::condition_name(conditions[0]), "nominal");
+  double least = 1e9;
+  std::vector<double> distances;
+  for (const auto& c : conditions) {
+    distances.push_back(sim::simulate(robot, short_settings(), c).fitness);
+    least = std::min(least, distances.back());
+  }
+  // the perturbed conditions change the numbers, so the least is a choice among them
+  EXPECT_NE(*std::min_element(distances.begin(), distances.end()),
+            *std::max_element(distances.begin(), distances.end()));
+  EXPECT_EQ(sim_evaluator(short_settings(), 4)(robot).fitness, least);
+  // the first conditions of a longer evaluation are those of a shorter one
+  const auto two = robust_conditions(robot, 2);
+  EXPECT_EQ(sim::condition_name(two[1]), sim::condition_name(conditions[1]));
+}
+
+TEST(SimEvaluator, TheConditionsFollowTheRobotsContentNotItsName) {
+  robot::Robot a = example("snake");
+  robot::Robot b = a;
+  b.name = "another name";
+  EXPECT_EQ(robot_key(a), robot_key(b));
+  EXPECT_EQ(sim::condition_name(robust_conditions(a, 2)[1]), sim::condition_name(robust_conditions(b, 2)[1]));
+  b.modules[1].phase += 1;
+  EXPECT_NE(robot_key(a), robot_key(b));
+  EXPECT_NE(sim::condition_name(robust_conditions(a, 2)[1]), sim::condition_name(robust_conditions(b, 2)[1]));
+}
+
+TEST(SimEvaluator, AnEpisodeThatBlowsUpFailsTheRobotAndSaysUnderWhat) {
+  sim::Settings s = short_settings();
+  // gains far too high for the step: the hinges fly past their stops
+  s.motor_stiffness = 100;
+  s.motor_damping = 0.001;
+  s.torque_limit = 100;
+  s.speed_limit = 1000;
+  s.dt = 0.02;
+  const robot::Robot robot = example("snake");
+  const auto one = sim_evaluator(s, 1)(robot);
+  const auto e = sim_evaluator(s, 3)(robot);
+  ASSERT_NE(one.failure, "");
+  EXPECT_EQ(one.fitness, 0);
+  EXPECT_EQ(e.fitness, 0);
+  EXPECT_EQ(e.failure, one.failure);  // the nominal episode fails first and is named plainly
+}
+
+}  // namespace
+}  // namespace adam::runs
