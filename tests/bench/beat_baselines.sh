@@ -1,18 +1,20 @@
 #!/usr/bin/env bash
 # Over several seeds of a config, does the best evolved robot beat both hand-made
 # baselines (the caterpillar and the quadruped, measured under the same settings)?
-#   tests/bench/beat_baselines.sh [CONFIG] [SEEDS]     (default: examples/paper.toml, 10)
+#   tests/bench/beat_baselines.sh [CONFIG] [SEEDS] [FIRST]   (default: examples/paper.toml, 10, 1)
+# Seeds FIRST to FIRST + SEEDS - 1 are run.
 # Prints one row per seed and the count; the run folders go to out/seeds/.
 set -euo pipefail
 top=$(cd "$(dirname "$0")/../.." && pwd)
 adam=${ADAM:-$top/build/adam}
 config=${1:-$top/examples/paper.toml}
 seeds=${2:-10}
+first=${3:-1}
 out=$top/out/seeds
 mkdir -p "$out"
 printf '%-5s %10s %12s %10s %6s %9s\n' seed best caterpillar quadruped beats wall_s
 wins=0
-for seed in $(seq 1 "$seeds"); do
+for seed in $(seq "$first" $((first + seeds - 1))); do
   cfg=$out/seed$seed.toml
   sed "s/^seed = .*/seed = $seed/" "$config" > "$cfg"
   dir=$out/$(basename "$config" .toml)-$seed
