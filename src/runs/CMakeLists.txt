@@ -11,6 +11,7 @@ add_library(adam_runs STATIC
   run_session.cpp
   experiment.cpp
   experiment_folder.cpp
+  experiment_runner.cpp
   summary_runs.cpp
   saved_robots.cpp
   baselines.cpp

@@ -1,0 +1,229 @@
+#include "runs/experiment_runner.h"
+
+#include <filesystem>
+#include <map>
+#include <stdexcept>
+
+#include "core/interrupt.h"
+#include "core/numbers.h"
+#include "runs/experiment_folder.h"
+#include "runs/run_files.h"
+#include "runs/run_session.h"
+
+namespace adam::runs {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// a run's next batch, read by a dry step: evo's runs change nothing when their evaluator
+// throws (evolution.h), so this one keeps the robots it is given and throws
+class BatchReader final : public evo::Evaluator {
+ public:
+  struct Taken {};
+  std::vector<evo::Evaluation> evaluate(const std::vector<robot::Robot>& robots) override {
+    m_robots = robots;
+    throw Taken{};
+  }
+  std::vector<robot::Robot> take(evo::Evolution& run) {
+    try {
+      if (!run.initialized()) run.initialize(*this);
+      else run.step(*this);
+    } catch (const Taken&) {
+      return std::move(m_robots);
+    }
+    throw std::logic_error("a run stepped without evaluating a batch");
+  }
+
+ private:
+  std::vector<robot::Robot> m_robots;
+};
+
+// the results of a batch evaluated beforehand, handed to the step that asks for it
+class EvaluatedBatch final : public evo::Evaluator {
+ public:
+  EvaluatedBatch(const std::vector<robot::Robot>& robots, std::vector<evo::Evaluation> results)
+      : m_robots(robots), m_results(std::move(results)) {}
+  std::vector<evo::Evaluation> evaluate(const std::vector<robot::Robot>& robots) override {
+    if (robots != m_robots) throw std::logic_error("a run asked for another batch than its dry step read");
+    return m_results;
+  }
+
+ private:
+  const std::vector<robot::Robot>& m_robots;
+  std::vector<evo::Evaluation> m_results;
+};
+
+std::string baseline_text(const std::vector<BaselineResult>& baselines) {
+  std::string text;
+  for (const auto& b : baselines) text += (text.empty() ? "" : ", ") + b.name + " " + core::format_fixed(b.fitness, 3) + " m";
+  return text;
+}
+
+// the settings that worker processes are made for: variants that agree on them share them
+std::string pool_key(const RunConfig& c) {
+  std::string key = core::format_double(c.evolution.worker_time_limit);
+  for (const auto& v : config_values(c))
+    if (v.key.rfind("simulation.", 0) == 0) key += " " + core::format_double(v.value);
+  return key;
+}
+
+// "evolution.population is 30": the first key in which `found` is not `wanted` (the
+// worker count changes no result); empty when there is none
+std::string differing(const RunConfig& found, const RunConfig& wanted) {
+  if (found.seed != wanted.seed) return "seed is " + std::to_string(found.seed);
+  const auto a = config_values(found);
+  const auto b = config_values(wanted);
+  for (std::size_t i = 0; i < a.size(); ++i)
+    if (a[i].value != b[i].value && a[i].key != "evolution.workers")
+      return a[i].key + " is " + toml_number(a[i].value, a[i].integer);
+  return "";
+}
+
+}  // namespace
+
+struct ExperimentRunner::Going {
+  const ExperimentJob* job;
+  RunSession session;
+};
+
+ExperimentRunner::ExperimentRunner(std::string dir, Experiment experiment)
+    : m_dir(std::move(dir)), m_experiment(std::move(experiment)), m_start(std::chrono::steady_clock::now()) {
+  for (const std::uint64_t seed : m_experiment.seeds)
+    for (const auto& v : m_experiment.variants)
+      m_jobs.push_back({&v, seed, experiment_run_dir(m_dir, v, seed), v.folder + "/seed-" + std::to_string(seed)});
+  for (const auto& j : m_jobs)
+    m_planned += static_cast<std::int64_t>(j.variant->config.evolution.population) *
+                 (j.variant->config.evolution.iterations + 1);
+}
+
+std::vector<std::vector<const ExperimentJob*>> ExperimentRunner::groups() const {
+  std::vector<std::string> keys;
+  std::map<std::string, std::vector<const ExperimentJob*>> by_key;
+  for (const auto& j : m_jobs) {
+    const std::string key = pool_key(j.variant->config);
+    if (!by_key.count(key)) keys.push_back(key);
+    by_key[key].push_back(&j);
+  }
+  std::vector<std::vector<const ExperimentJob*>> out;
+  for (const auto& key : keys) out.push_back(by_key[key]);
+  return out;
+}
+
+// the run's session, new or resumed, joins `going`; a run complete already is only counted
+core::Result<bool> ExperimentRunner::open(const ExperimentJob& job, evo::Evaluator& evaluator, std::vector<Going>& going,
+                                          ExperimentListener& listener) {
+  const RunConfig config = run_config(*job.variant, job.seed);
+  std::error_code ec;
+  auto session = fs::exists(job.dir + "/" + kConfigFile, ec) ? RunSession::resume(job.dir, job.variant->name)
+                                                              : RunSession::start(job.dir, config, job.variant->name);
+  if (!session) return session.diagnostics();
+  if (auto differs = differing(session->config(), config); !differs.empty())
+    return core::error_at(job.dir + "/" + kConfigFile, 0, 0,
+                          differs + ", but variant '" + job.variant->name + "' of " + m_dir + "/" + kExperimentFile +
+                              " gives this run another: it is not this experiment's run");
+  if (session->complete()) {
+    m_done_evaluations += session->evolution().state().evaluations;
+    ++m_complete;
+    return true;
+  }
+  if (session->needs_baselines()) {
+    if (m_baselines.empty()) {
+      auto measured = measure_baselines(config, evaluator);
+      if (!measured) return measured.diagnostics();
+      m_baselines = std::move(measured).value();
+      listener.say("baselines: " + baseline_text(m_baselines));
+    }
+    session->set_baselines(m_baselines);
+  }
+  going.push_back({&job, std::move(session).value()});
+  return true;
+}
+
+core::Result<bool> ExperimentRunner::finish(Going& g, ExperimentListener& listener) {
+  if (auto f = g.session.finish(); !f) return f;
+  ++m_complete;
+  m_done_evaluations += g.session.evolution().state().evaluations;
+  listener.say("done " + g.job->label + ": best " + core::format_fixed(g.session.evolution().best().fitness, 3) +
+               " m (" + std::to_string(m_complete) + " of " + std::to_string(m_jobs.size()) + " runs)");
+  return true;
+}
+
+// more runs of the group going until their batches give every worker two robots
+core::Result<bool> ExperimentRunner::fill(const std::vector<const ExperimentJob*>& group, std::size_t& next,
+                                          std::vector<Going>& going, evo::Evaluator& evaluator, int workers,
+                                          ExperimentListener& listener) {
+  int robots = 0;
+  for (const auto& g : going) robots += g.session.config().evolution.population;
+  while (next < group.size() && (going.empty() || robots < 2 * workers)) {
+    const std::size_t before = going.size();
+    if (auto opened = open(*group[next++], evaluator, going, listener); !opened) return opened;
+    if (going.size() == before) continue;
+    going.back().session.set_workers(workers);
+    if (going.back().session.evolution().finished()) {  // ended but for its last files
+      if (auto f = finish(going.back(), listener); !f) return f;
+      going.pop_back();
+      continue;
+    }
+    robots += going.back().session.config().evolution.population;
+  }
+  return true;
+}
+
+core::Result<ExperimentRunner::End> ExperimentRunner::run_group(const std::vector<const ExperimentJob*>& group,
+                                                                evo::Evaluator& evaluator, int workers,
+                                                                ExperimentListener& listener) {
+  m_baselines.clear();
+  std::size_t next = 0;
+  std::vector<Going> going;
+  if (auto f = fill(group, next, going, evaluator, workers, listener); !f) return f.diagnostics();
+  while (!going.empty()) {
+    // 1. one round: every run's next batch, evaluated as one
+    std::vector<std::vector<robot::Robot>> batches;
+    std::vector<robot::Robot> all;
+    for (auto& g : going) {
+      batches.push_back(BatchReader().take(g.session.evolution()));
+      all.insert(all.end(), batches.back().begin(), batches.back().end());
+    }
+    const std::vector<evo::Evaluation> results = evaluator.evaluate(all);
+    m_session_evaluations += static_cast<std::int64_t>(all.size());
+    auto from = results.begin();
+    for (std::size_t k = 0; k < going.size(); ++k) {
+      const auto to = from + static_cast<std::ptrdiff_t>(batches[k].size());
+      EvaluatedBatch batch(batches[k], {from, to});
+      from = to;
+      if (auto saved = going[k].session.step(batch); !saved) return saved.diagnostics();
+    }
+    // 2. the runs that ended make room for the next ones
+    for (auto g = going.begin(); g != going.end();) {
+      if (!g->session.evolution().finished()) {
+        ++g;
+        continue;
+      }
+      if (auto f = finish(*g, listener); !f) return f.diagnostics();
+      g = going.erase(g);
+    }
+    if (core::interrupted()) {
+      show(going, listener);
+      return End::interrupted;
+    }
+    if (auto f = fill(group, next, going, evaluator, workers, listener); !f) return f.diagnostics();
+    show(going, listener);
+  }
+  return End::done;
+}
+
+void ExperimentRunner::show(const std::vector<Going>& going, ExperimentListener& listener) const {
+  ExperimentListener::Counts c;
+  c.complete = m_complete;
+  c.runs = static_cast<int>(m_jobs.size());
+  c.going = static_cast<int>(going.size());
+  c.evaluations = m_done_evaluations;
+  for (const auto& g : going) c.evaluations += g.session.evolution().state().evaluations;
+  c.planned = m_planned;
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - m_start).count();
+  c.evaluations_per_second = seconds > 0 ? static_cast<double>(m_session_evaluations) / seconds : 0.0;
+  listener.show(c);
+}
+
+}  // namespace adam::runs
