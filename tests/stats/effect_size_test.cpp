@@ -20,10 +20,10 @@ double a12_by_definition(const std::vector<double>& x, const std::vector<double>
 TEST(A12, IsTheProbabilityOfBeingLargerTiesCountingHalf) {
   std::mt19937 random(3);
   std::uniform_int_distribution<int> value(0, 9);  // few distinct values: many ties
-  for (int trial = 0; trial < 50; ++trial) {
+  for (std::size_t trial = 0; trial < 50; ++trial) {
     std::vector<double> x(1 + trial % 13), y(1 + trial % 7);
     for (auto& v : x) v = value(random);
-    for (auto& v : y) v = value(random) + trial % 3;
+    for (auto& v : y) v = value(random) + static_cast<int>(trial % 3);
     EXPECT_DOUBLE_EQ(vargha_delaney_a12(x, y), a12_by_definition(x, y)) << trial;
     EXPECT_DOUBLE_EQ(vargha_delaney_a12(x, y) + vargha_delaney_a12(y, x), 1.0);
   }
