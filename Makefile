@@ -7,6 +7,7 @@ SANITIZE_BUILD ?= build-sanitize
 FUZZ_BUILD   := $(SANITIZE_BUILD)
 FUZZ_SECONDS ?= 300
 FUZZ_TARGETS := script simulate config checkpoint
+FUZZ_SCRIPT_RUNS ?= 1000000
 JOBS    ?= $(shell nproc)
 ADAM    := $(BUILD)/adam
 
@@ -58,7 +59,7 @@ demo: build
 
 test: test-deps build fuzz-build
 	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS)
-	$(MAKE) --no-print-directory fuzz FUZZ_SECONDS=30
+	$(MAKE) --no-print-directory fuzz FUZZ_SECONDS=30 FUZZ_SCRIPT_RUNS=
 
 sanitize-configure: test-deps
 	CC=clang-14 CXX=clang++-14 cmake -S . -B $(SANITIZE_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo \
@@ -75,8 +76,12 @@ test-sanitize: sanitize-configure
 fuzz-build: sanitize-configure
 	cmake --build $(SANITIZE_BUILD) -j $(JOBS) --target fuzz_targets
 
+# (the script target runs until it has executed FUZZ_SCRIPT_RUNS inputs; empty: for FUZZ_SECONDS)
 fuzz: fuzz-build
-	@printf '%s\n' $(FUZZ_TARGETS) | xargs -P $(words $(FUZZ_TARGETS)) -I{} tests/fuzz/run.sh $(FUZZ_BUILD) {} $(FUZZ_SECONDS)
+	@printf '%s\n' $(filter-out script,$(FUZZ_TARGETS)) | xargs -P $(words $(FUZZ_TARGETS)) -I{} \
+	  tests/fuzz/run.sh $(FUZZ_BUILD) {} $(FUZZ_SECONDS) & \
+	RUNS=$(FUZZ_SCRIPT_RUNS) tests/fuzz/run.sh $(FUZZ_BUILD) script $(FUZZ_SECONDS); \
+	script=$$?; wait $$!; others=$$?; [ $$script -eq 0 ] && [ $$others -eq 0 ]
 
 # the start-up benchmark times commands with hyperfine and /usr/bin/time
 BENCH_PACKAGES := hyperfine time
