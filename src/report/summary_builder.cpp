@@ -116,7 +116,7 @@ class SummaryBuilder {
         limbs.push_back(r.body.limbs);
         speed.push_back(r.speed);
         const auto share = [&](robot::Kind kind) {
-          return r.body.modules > 0 ? r.body.kinds[static_cast<int>(kind)] / static_cast<double>(r.body.modules) : 0.0;
+          return r.body.modules > 0 ? r.body.kinds[static_cast<std::size_t>(kind)] / static_cast<double>(r.body.modules) : 0.0;
         };
         rigid.push_back(share(robot::Kind::rigid));
         elastic.push_back(share(robot::Kind::elastic));
