@@ -10,16 +10,17 @@
 namespace adam::testing {
 
 // mpirun as root needs the first two; --oversubscribe allows more ranks than cores, and
-// idle ranks yield the processor instead of spinning on it. Under the sanitizers,
-// OpenMPI's own leaks are told apart by their whole stacks (its libraries have no frame
-// pointers for the fast unwinder) and components that stay loaded.
+// idle ranks yield the processor instead of spinning on it. Under the sanitizers the
+// ranks do not look for leaks: OpenMPI's own could only be told apart by their whole
+// stacks (its libraries have no frame pointers for the fast unwinder), and unwinding in
+// full on every malloc deadlocks inside LLVM's JIT when a rank draws (llvmpipe registers
+// its code's unwind tables while it holds the unwinder's lock). The rest of the suite
+// checks the same code for leaks without MPI.
 inline std::vector<std::string> mpi_env() {
   std::vector<std::string> env = {"OMPI_ALLOW_RUN_AS_ROOT=1", "OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1",
                                   "OMPI_MCA_mca_base_component_disable_dlclose=1", "OMPI_MCA_mpi_yield_when_idle=1"};
-  for (const char* var : {"ASAN_OPTIONS", "LSAN_OPTIONS"}) {
-    const char* now = std::getenv(var);
-    env.push_back(std::string(var) + "=" + (now ? std::string(now) + ":" : "") + "fast_unwind_on_malloc=0");
-  }
+  const char* now = std::getenv("ASAN_OPTIONS");
+  env.push_back(std::string("ASAN_OPTIONS=") + (now ? std::string(now) + ":" : "") + "detect_leaks=0");
   return env;
 }
 
