@@ -62,6 +62,9 @@ RunDigest digest(const RunFolder& f) {
   d.speed = d.body.body_length > 0 && seconds > 0 ? best.fitness / seconds / d.body.body_length : 0.0;
   d.evaluations = run.state().evaluations;
   d.iterations = run.iteration();
+  // the winner's verdict, when the run verified its hall of fame at its end (run.json)
+  for (const auto& v : f.record.hall_of_fame)
+    if (v.id == best.id) d.verdict = v.robust ? "robust" : "fragile";
   return d;
 }
 

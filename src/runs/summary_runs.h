@@ -21,7 +21,7 @@
 
 namespace adam::runs {
 
-/// What a run's verdict says while no run records one (summary.csv's verdict column).
+/// The verdict of a run that records none (summary.csv's verdict column).
 inline constexpr const char* kNotVerified = "not verified";
 
 /// The body of a robot, as the summary compares winners.
@@ -49,7 +49,7 @@ struct RunDigest {
   double speed = 0.0;            ///< the winner's, in body lengths per second of the timed phase
   std::int64_t evaluations = 0;
   int iterations = 0;
-  std::string verdict = kNotVerified;  ///< of `adam verify` on the winner
+  std::string verdict = kNotVerified;  ///< of `adam verify` on the winner: "robust", "fragile" or kNotVerified
 };
 
 struct VariantRuns {

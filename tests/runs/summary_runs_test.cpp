@@ -20,13 +20,17 @@ namespace {
 namespace fs = std::filesystem;
 
 // a run by the evo tests' fitness (no physics), stopped after `steps` steps, or finished
-void make_run(const std::string& dir, const RunConfig& config, const std::string& name, int steps = 1000) {
+void make_run(const std::string& dir, const RunConfig& config, const std::string& name, int steps = 1000,
+              bool verified = false) {
   auto s = RunSession::start(dir, config, name);
   ASSERT_TRUE(s.ok()) << core::format_all(s.diagnostics());
   evo::FunctionEvaluator evaluator(evo::testing::analytic_fitness);
   s->set_baselines({{"caterpillar", 0.5, ""}, {"quadruped", 0.25, ""}});
   for (int k = 0; k < steps && !s->evolution().finished(); ++k) ASSERT_TRUE(s->step(evaluator).ok());
   if (s->evolution().finished()) {
+    // as adam evolve records it: the winner found fragile by one condition
+    const evo::Individual& best = s->evolution().best();
+    if (verified) s->set_hall_of_fame({{1, best.id, best.fitness, false, 0.42, "exact solver"}});
     ASSERT_TRUE(s->finish().ok());
   }
 }
@@ -66,6 +70,18 @@ class SummaryRuns : public ::testing::Test {
   }
   testing::TempDir tmp;
 };
+
+TEST_F(SummaryRuns, TheWinnersVerdictComesFromTheRunsRecord) {
+  const auto e = parse_experiment(kExperiment, "small.toml");
+  ASSERT_TRUE(e.ok());
+  const std::string dir = tmp / "verified";
+  make_run(dir, run_config(e->variants[0], 1), "a", 1000, true);
+  const auto r = read_summary_runs({dir});
+  ASSERT_TRUE(r.ok()) << core::format_all(r.diagnostics());
+  ASSERT_EQ(r->variants.size(), 1u);
+  EXPECT_EQ(r->variants[0].runs[0].verdict, "fragile");
+  EXPECT_NE(summary_csv(*r, tmp.path()).find(",fragile,verified\n"), std::string::npos) << summary_csv(*r, tmp.path());
+}
 
 TEST_F(SummaryRuns, AnExperimentFolderGivesItsVariantsAndTheirRunsBySeed) {
   const std::string dir = experiment();
