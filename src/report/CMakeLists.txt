@@ -10,6 +10,7 @@ add_library(adam_report STATIC
   lineage.cpp
   format.cpp
   page.cpp
+  detail/page_data.cpp
   templates.cpp
   stage.cpp
   builder.cpp

@@ -4,27 +4,19 @@
 #include <kainjow/mustache.hpp>
 
 #include "core/numbers.h"
+#include "report/detail/page_data.h"
 #include "report/format.h"
 
 namespace adam::report {
 
 namespace {
 
-using Data = kainjow::mustache::data;
+using detail::Data;
+using detail::list;
+using detail::picture;
 
 std::string fixed(double v, int decimals) { return core::format_fixed(v, decimals); }
 std::string metres(double v) { return format_measure(v, 3, "m"); }
-
-Data list() { return Data(Data::type::list); }
-
-Data picture(const Picture& p) {
-  Data d;
-  d.set("src", p.src);
-  d.set("width", std::to_string(p.width));
-  d.set("height", std::to_string(p.height));
-  d.set("alt", p.alt);
-  return d;
-}
 
 // a labelled fact of a definition list
 Data fact(const std::string& term, const std::string& value) {
@@ -238,14 +230,7 @@ core::Result<std::string> render_page(std::string_view page_template, const Repo
   d.set("lineage", lineage(r));
   d.set("lineage_steps", std::to_string(r.lineage.empty() ? 0 : r.lineage.size() - 1));
   d.set("lineage_plot", picture(r.lineage_plot));
-  Data downloads = list();
-  for (const auto& l : r.downloads) {
-    Data x;
-    x.set("href", l.href);
-    x.set("label", l.label);
-    downloads.push_back(x);
-  }
-  d.set("downloads", downloads);
+  d.set("downloads", detail::links(r.downloads));
   d.set("generated", format_utc(r.generated));
   d.set("generator", r.generator);
 

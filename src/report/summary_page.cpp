@@ -5,15 +5,17 @@
 #include <kainjow/mustache.hpp>
 
 #include "core/numbers.h"
+#include "report/detail/page_data.h"
 #include "report/format.h"
 
 namespace adam::report {
 
 namespace {
 
-using Data = kainjow::mustache::data;
+using detail::Data;
+using detail::list;
+using detail::picture;
 
-Data list() { return Data(Data::type::list); }
 std::string fixed(double v, int decimals) { return core::format_fixed(v, decimals); }
 std::string metres(double v) { return format_measure(v, 3, "m"); }
 std::string percent(double share) { return fixed(100.0 * share, 0) + " %"; }
@@ -24,15 +26,6 @@ std::string p_value(double p) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.1e", p);
   return buf;
-}
-
-Data picture(const Picture& p) {
-  Data d;
-  d.set("src", p.src);
-  d.set("width", std::to_string(p.width));
-  d.set("height", std::to_string(p.height));
-  d.set("alt", p.alt);
-  return d;
 }
 
 Data headline(const SummaryData& s) {
@@ -182,14 +175,7 @@ core::Result<std::string> render_summary_page(std::string_view page_template, co
   d.set("gallery", gallery(s));
   d.set("resamples", format_count(s.resamples));
   d.set("base_config", s.base_config);
-  Data downloads = list();
-  for (const auto& l : s.downloads) {
-    Data x;
-    x.set("href", l.href);
-    x.set("label", l.label);
-    downloads.push_back(x);
-  }
-  d.set("downloads", downloads);
+  d.set("downloads", detail::links(s.downloads));
   d.set("generated", format_utc(s.generated));
   d.set("generator", s.generator);
   std::string html = page.render(d);
