@@ -16,7 +16,8 @@ function(adam_test name)
 endfunction()
 
 set(ADAM_TEST_LIBS adam_core)
-adam_test(core_tests core/rng_test.cpp core/numbers_test.cpp core/math_test.cpp core/atomic_file_test.cpp)
+adam_test(core_tests core/rng_test.cpp core/numbers_test.cpp core/math_test.cpp core/atomic_file_test.cpp
+  core/xml_test.cpp)
 
 set(ADAM_TEST_LIBS adam_stats)
 adam_test(stats_tests stats/mann_whitney_test.cpp stats/effect_size_test.cpp stats/bootstrap_test.cpp)

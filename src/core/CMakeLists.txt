@@ -8,7 +8,8 @@ add_library(adam_core STATIC
   machine.cpp
   files.cpp
   version.cpp
-  interrupt.cpp)
+  interrupt.cpp
+  xml.cpp)
 target_include_directories(adam_core PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(adam_core PUBLIC adam_flags Eigen3::Eigen)
 set_source_files_properties(version.cpp PROPERTIES COMPILE_DEFINITIONS ADAM_VERSION="${PROJECT_VERSION}")

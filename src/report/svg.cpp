@@ -3,6 +3,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "core/xml.h"
+
 namespace adam::report {
 
 namespace {
@@ -17,28 +19,12 @@ const char* anchor_name(Anchor a) {
 }
 
 std::string stroke_attributes(const Stroke& s) {
-  std::string out = " stroke=\"" + escape_xml(s.colour) + "\" stroke-width=\"" + svg_number(s.width) + "\"";
-  if (!s.dash.empty()) out += " stroke-dasharray=\"" + escape_xml(s.dash) + "\"";
+  std::string out = " stroke=\"" + core::escape_xml(s.colour) + "\" stroke-width=\"" + svg_number(s.width) + "\"";
+  if (!s.dash.empty()) out += " stroke-dasharray=\"" + core::escape_xml(s.dash) + "\"";
   return out;
 }
 
 }  // namespace
-
-std::string escape_xml(std::string_view text) {
-  std::string out;
-  out.reserve(text.size());
-  for (const char c : text) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&apos;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
 
 double text_width(std::string_view text, double size) {
   double em = 0.0;
@@ -75,9 +61,9 @@ Svg::Svg(int width, int height, std::string_view title) : m_width(width), m_heig
 void Svg::rect(double x, double y, double w, double h, std::string_view fill, const Stroke* stroke,
                std::string_view kind, std::string_view label) {
   m_body += "<rect";
-  if (!kind.empty()) m_body += " class=\"" + escape_xml(kind) + "\" data-label=\"" + escape_xml(label) + "\"";
+  if (!kind.empty()) m_body += " class=\"" + core::escape_xml(kind) + "\" data-label=\"" + core::escape_xml(label) + "\"";
   m_body += " x=\"" + svg_number(x) + "\" y=\"" + svg_number(y) + "\" width=\"" + svg_number(w) +
-            "\" height=\"" + svg_number(h) + "\" fill=\"" + escape_xml(fill) + "\"" +
+            "\" height=\"" + svg_number(h) + "\" fill=\"" + core::escape_xml(fill) + "\"" +
             (stroke ? stroke_attributes(*stroke) : std::string()) + "/>\n";
 }
 
@@ -93,7 +79,7 @@ void Svg::polyline(const std::vector<Point>& points, const Stroke& stroke, std::
     if (!coords.empty()) coords += ' ';
     coords += svg_number(p.x) + "," + svg_number(p.y);
   }
-  m_body += "<polyline class=\"" + escape_xml(kind) + "\" data-label=\"" + escape_xml(label) + "\" points=\"" +
+  m_body += "<polyline class=\"" + core::escape_xml(kind) + "\" data-label=\"" + core::escape_xml(label) + "\" points=\"" +
             coords + "\" fill=\"none\"" + stroke_attributes(stroke) +
             " stroke-linejoin=\"round\" stroke-linecap=\"round\"/>\n";
 }
@@ -105,25 +91,25 @@ void Svg::polygon(const std::vector<Point>& points, std::string_view fill, doubl
     if (!coords.empty()) coords += ' ';
     coords += svg_number(p.x) + "," + svg_number(p.y);
   }
-  m_body += "<polygon class=\"" + escape_xml(kind) + "\" data-label=\"" + escape_xml(label) + "\" points=\"" + coords +
-            "\" fill=\"" + escape_xml(fill) + "\" fill-opacity=\"" + svg_number(opacity) + "\" stroke=\"none\"/>\n";
+  m_body += "<polygon class=\"" + core::escape_xml(kind) + "\" data-label=\"" + core::escape_xml(label) + "\" points=\"" + coords +
+            "\" fill=\"" + core::escape_xml(fill) + "\" fill-opacity=\"" + svg_number(opacity) + "\" stroke=\"none\"/>\n";
 }
 
 void Svg::circle(double cx, double cy, double r, std::string_view fill, const Stroke* stroke, std::string_view kind,
                  std::string_view label) {
   m_body += "<circle";
-  if (!kind.empty()) m_body += " class=\"" + escape_xml(kind) + "\" data-label=\"" + escape_xml(label) + "\"";
+  if (!kind.empty()) m_body += " class=\"" + core::escape_xml(kind) + "\" data-label=\"" + core::escape_xml(label) + "\"";
   m_body += " cx=\"" + svg_number(cx) + "\" cy=\"" + svg_number(cy) + "\" r=\"" + svg_number(r) + "\" fill=\"" +
-            escape_xml(fill) + "\"" + (stroke ? stroke_attributes(*stroke) : std::string()) + "/>\n";
+            core::escape_xml(fill) + "\"" + (stroke ? stroke_attributes(*stroke) : std::string()) + "/>\n";
 }
 
 void Svg::text(double x, double y, std::string_view text, const TextStyle& style) {
   m_body += "<text x=\"" + svg_number(x) + "\" y=\"" + svg_number(y) + "\" font-size=\"" + svg_number(style.size) +
-            "\" text-anchor=\"" + anchor_name(style.anchor) + "\" fill=\"" + escape_xml(style.colour) + "\"";
+            "\" text-anchor=\"" + anchor_name(style.anchor) + "\" fill=\"" + core::escape_xml(style.colour) + "\"";
   if (style.bold) m_body += " font-weight=\"600\"";
   if (style.rotate != 0.0)
     m_body += " transform=\"rotate(" + svg_number(style.rotate) + " " + svg_number(x) + " " + svg_number(y) + ")\"";
-  m_body += ">" + escape_xml(text) + "</text>\n";
+  m_body += ">" + core::escape_xml(text) + "</text>\n";
 }
 
 std::string Svg::str() const {
@@ -132,7 +118,7 @@ std::string Svg::str() const {
   // fonts the reader has: the plots load nothing
   return "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + w + "\" height=\"" + h + "\" viewBox=\"0 0 " + w +
          " " + h + "\" font-family=\"'Helvetica Neue', Helvetica, Arial, 'Liberation Sans', 'DejaVu Sans', sans-serif\">\n" +
-         "<title>" + escape_xml(m_title) + "</title>\n" + "<rect width=\"100%\" height=\"100%\" fill=\"#fff\"/>\n" +
+         "<title>" + core::escape_xml(m_title) + "</title>\n" + "<rect width=\"100%\" height=\"100%\" fill=\"#fff\"/>\n" +
          m_body + "</svg>\n";
 }
 

@@ -14,9 +14,6 @@ struct Point {
   double y = 0.0;
 };
 
-/// `text` with & < > " ' replaced by entities, safe in XML text and attribute values.
-std::string escape_xml(std::string_view text);
-
 /// A number as an SVG coordinate: two decimals at most, no trailing zeros ("12.5").
 std::string svg_number(double value);
 

@@ -46,7 +46,6 @@ std::vector<Point> points_of(const std::string& attribute) {
 }
 
 TEST(Svg, EscapesTextAndAttributes) {
-  EXPECT_EQ(escape_xml("a<b & \"c\" 'd'>"), "a&lt;b &amp; &quot;c&quot; &apos;d&apos;&gt;");
   Svg svg(100, 50, "<title>");
   svg.text(1, 2, "<script>alert(1)</script>", {});
   const std::string text = svg.str();

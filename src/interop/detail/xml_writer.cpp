@@ -1,24 +1,9 @@
 #include "interop/detail/xml_writer.h"
 
 #include "core/numbers.h"
+#include "core/xml.h"
 
 namespace adam::interop::detail {
-
-std::string escape(std::string_view value) {
-  std::string out;
-  out.reserve(value.size());
-  for (const char c : value) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&apos;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
 
 std::string number(double value) {
   // negative zero reads back the same, but "-0" in a file only puzzles its reader
@@ -37,7 +22,7 @@ void XmlWriter::start_tag(std::string_view tag, const Attributes& attributes) {
     m_text += ' ';
     m_text += name;
     m_text += "=\"";
-    m_text += escape(value);
+    m_text += core::escape_xml(value);
     m_text += '"';
   }
 }

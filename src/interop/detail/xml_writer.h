@@ -14,9 +14,6 @@ namespace adam::interop::detail {
 
 using Attributes = std::vector<std::pair<std::string_view, std::string>>;
 
-/// `value` with & < > " ' escaped for an attribute or text.
-std::string escape(std::string_view value);
-
 /// The shortest decimal that reads back as `value` ("0.03", "-1.5707963267948966").
 std::string number(double value);
 
