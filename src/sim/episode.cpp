@@ -102,7 +102,11 @@ EpisodeResult simulate(const robot::Robot& robot, const Settings& nominal, const
   const long total_steps = settle_steps + std::lround(settings.seconds / settings.dt);
   const bool recording = record && trajectory;
   if (recording) {
-    *trajectory = Trajectory{record->fps, settings.settle, settings.cube_size, {}};
+    *trajectory = Trajectory{};
+    trajectory->fps = record->fps;
+    trajectory->settle = settings.settle;
+    trajectory->edge = settings.cube_size;
+    trajectory->dt = settings.dt;
     record_frame(world, 0.0, *trajectory);
   }
   long next_frame = 1;
