@@ -64,7 +64,11 @@ double stop_excess(const detail::World& w) {
 }
 
 void record_frame(const detail::World& w, double t, Trajectory& out) {
-  out.frames.push_back({t, w.cube_poses(), w.com()});
+  TrajectoryFrame frame;
+  frame.time = t;
+  frame.cubes = w.cube_poses();
+  frame.com = w.com();
+  out.frames.push_back(std::move(frame));
 }
 
 }  // namespace
