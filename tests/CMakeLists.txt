@@ -17,7 +17,7 @@ endfunction()
 
 set(ADAM_TEST_LIBS adam_core)
 adam_test(core_tests core/rng_test.cpp core/numbers_test.cpp core/math_test.cpp core/atomic_file_test.cpp
-  core/xml_test.cpp)
+  core/xml_test.cpp core/command_io_test.cpp)
 
 set(ADAM_TEST_LIBS adam_stats)
 adam_test(stats_tests stats/mann_whitney_test.cpp stats/effect_size_test.cpp stats/bootstrap_test.cpp)

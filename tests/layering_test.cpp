@@ -26,10 +26,10 @@ const std::map<std::string, std::set<std::string>> kAllowed = {
     {"render", {"core"}},
     {"video", {"core"}},
     {"media", {"render", "video", "sim", "robot", "core"}},
-    {"runs", {"script", "sim", "evo", "robot", "core"}},
+    {"runs", {"script", "sim", "evo", "farm", "robot", "core"}},
     {"interop", {"sim", "robot", "core"}},
     {"report", {"runs", "media", "stats", "sim", "evo", "robot", "core"}},
-    {"app", {"report", "runs", "media", "interop", "farm", "render", "video", "script", "sim", "evo", "robot", "core"}},
+    {"app", {"report", "runs", "media", "interop", "render", "video", "script", "sim", "robot", "core"}},
 };
 
 // the include prefix of each third-party library, and the one subsystem that may use it

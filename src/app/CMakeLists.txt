@@ -15,12 +15,7 @@ add_library(adam_app STATIC
   cmd_export.cpp
   cmd_experiment.cpp
   cmd_summary.cpp
-  evaluation.cpp
-  image_size.cpp
-  outputs.cpp
-  interrupt.cpp
-  plugins.cpp
-  progress.cpp)
+  plugins.cpp)
 target_link_libraries(adam_app PUBLIC adam_farm adam_runs adam_interop adam_render CLI11::CLI11 ${CMAKE_DL_LIBS})
 
 # the media pipeline and the report, for the commands that draw, film and report

@@ -1,6 +1,6 @@
 #include "app/cli_options.h"
 
-#include "app/image_size.h"
+#include "core/image_size.h"
 #include "render/camera.h"
 
 namespace adam::app {
@@ -8,7 +8,7 @@ namespace adam::app {
 CLI::Validator image_size_validator(bool even) {
   return CLI::Validator(
       [even](std::string& text) -> std::string {
-        const auto size = parse_image_size(text, even);
+        const auto size = core::parse_image_size(text, even);
         return size ? "" : size.diagnostics().front().message;
       },
       "WxH");

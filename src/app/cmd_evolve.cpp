@@ -5,9 +5,9 @@
 #include <ostream>
 
 #include "app/commands.h"
-#include "app/evaluation.h"
-#include "app/interrupt.h"
-#include "app/progress.h"
+#include "runs/evaluation_farm.h"
+#include "core/interrupt_guard.h"
+#include "core/progress.h"
 #include "core/numbers.h"
 #include "runs/config.h"
 #include "runs/run_files.h"
@@ -44,9 +44,9 @@ std::string baseline_text(const runs::RunRecord& record) {
 // the run itself, whichever evaluator spreads the work
 int evolve(runs::RunSession& s, evo::Evaluator& pool, int workers, const EvolveOptions& options, std::ostream& out,
            std::ostream& err, bool under_mpi) {
-  Progress progress(err, ::isatty(STDERR_FILENO) != 0, options.quiet);
+  core::Progress progress(err, ::isatty(STDERR_FILENO) != 0, options.quiet);
   s.set_workers(workers);
-  InterruptGuard interrupt;
+  core::InterruptGuard interrupt;
   // an MPI launcher may kill every rank soon after it passes on a signal: say it first
   if (under_mpi)
     interrupt.say_at_once("\nadam: stopping; the last checkpoint is intact. Resume with:\n  adam evolve --resume " +
@@ -78,12 +78,12 @@ int evolve(runs::RunSession& s, evo::Evaluator& pool, int workers, const EvolveO
     const int left = run.config().iterations - run.iteration();
     const double per_iteration = rate > 0 ? run.config().population / rate : 0.0;
     progress.update(run.iteration(), run.config().iterations, run.best().fitness, rate, left * per_iteration);
-    if (InterruptGuard::interrupted()) {
+    if (core::InterruptGuard::interrupted()) {
       progress.finish();
-      err << "adam: " << interrupt_name(InterruptGuard::signal_number()) << " after iteration " << run.iteration()
+      err << "adam: " << core::interrupt_name(core::InterruptGuard::signal_number()) << " after iteration " << run.iteration()
           << "; the checkpoint is saved. Resume with:\n"
           << "  adam evolve --resume " << s.dir() << "\n";
-      return 128 + InterruptGuard::signal_number();
+      return 128 + core::InterruptGuard::signal_number();
     }
   }
   // the hall of fame simulated again under reference physics (sim::verify): run.json and
@@ -93,11 +93,11 @@ int evolve(runs::RunSession& s, evo::Evaluator& pool, int workers, const EvolveO
   std::vector<runs::FameVerdict> verdicts;
   for (const evo::Individual* ind : famous) {
     verdicts.push_back(runs::verify_fame(*ind, static_cast<int>(verdicts.size()) + 1, s.config().simulation));
-    if (InterruptGuard::interrupted()) {
-      err << "adam: " << interrupt_name(InterruptGuard::signal_number())
+    if (core::InterruptGuard::interrupted()) {
+      err << "adam: " << core::interrupt_name(core::InterruptGuard::signal_number())
           << " while verifying the hall of fame; the checkpoint is saved. Resume with:\n"
           << "  adam evolve --resume " << s.dir() << "\n";
-      return 128 + InterruptGuard::signal_number();
+      return 128 + core::InterruptGuard::signal_number();
     }
   }
   int robust = 0;
@@ -115,7 +115,7 @@ int evolve(runs::RunSession& s, evo::Evaluator& pool, int workers, const EvolveO
   if (!options.no_report) {
     // the session holds the folder's lock, so the report is written under it
     if (const int reported = write_report(s.dir(), out, err); reported != kExitOk) {
-      if (InterruptGuard::interrupted())
+      if (core::InterruptGuard::interrupted())
         err << "adam: the run is complete; make its report with 'adam report " << s.dir() << "'\n";
       return reported;
     }
@@ -130,9 +130,9 @@ int evolve(runs::RunSession& s, evo::Evaluator& pool, int workers, const EvolveO
 }  // namespace
 
 int run_evolve(const EvolveOptions& options, std::ostream& out, std::ostream& err) {
-  auto opened = EvaluationFarm::open(options.mpi, options.workers, options.evaluator, err);
+  auto opened = runs::EvaluationFarm::open(options.mpi, options.workers, options.evaluator, err);
   if (!opened) return fail(err, opened.diagnostics());
-  EvaluationFarm& farm = **opened;
+  runs::EvaluationFarm& farm = **opened;
   if (farm.serves()) return farm.serve(err);
   auto setup = setup_run(options);
   if (!setup) {

@@ -10,9 +10,9 @@
 #include <ostream>
 
 #include "app/commands.h"
-#include "app/evaluation.h"
-#include "app/interrupt.h"
-#include "app/progress.h"
+#include "runs/evaluation_farm.h"
+#include "core/interrupt_guard.h"
+#include "core/progress.h"
 #include "core/numbers.h"
 #include "runs/experiment_folder.h"
 #include "runs/experiment_runner.h"
@@ -36,7 +36,7 @@ std::string count(std::size_t n, const std::string& what) { return std::to_strin
 // "runs 3/20 done, 2 going  evaluations 1 234/8 080  41.2 evals/s  ETA 4m12s"
 class ProgressListener final : public runs::ExperimentListener {
  public:
-  explicit ProgressListener(Progress& progress) : m_progress(progress) {}
+  explicit ProgressListener(core::Progress& progress) : m_progress(progress) {}
   void say(const std::string& line) override { m_progress.say(line); }
   void show(const Counts& c) override {
     const double left = static_cast<double>(std::max<std::int64_t>(0, c.planned - c.evaluations));
@@ -44,21 +44,21 @@ class ProgressListener final : public runs::ExperimentListener {
     m_progress.show("runs " + std::to_string(c.complete) + "/" + std::to_string(c.runs) + " done, " +
                     std::to_string(c.going) + " going  evaluations " + std::to_string(c.evaluations) + "/" +
                     std::to_string(c.planned) + "  " + core::format_fixed(c.evaluations_per_second, 1) +
-                    " evals/s  ETA " + Progress::duration(eta));
+                    " evals/s  ETA " + core::Progress::duration(eta));
   }
 
  private:
-  Progress& m_progress;
+  core::Progress& m_progress;
 };
 
 // every run, one group of settings after the other, on the farm's evaluators
-int run_all(runs::ExperimentRunner& runner, EvaluationFarm& farm, const ExperimentOptions& options, std::ostream& err) {
-  Progress progress(err, ::isatty(STDERR_FILENO) != 0, options.quiet);
+int run_all(runs::ExperimentRunner& runner, runs::EvaluationFarm& farm, const ExperimentOptions& options, std::ostream& err) {
+  core::Progress progress(err, ::isatty(STDERR_FILENO) != 0, options.quiet);
   ProgressListener listener(progress);
   const auto& e = runner.experiment();
   progress.say("experiment " + e.name + " in " + runner.dir() + ": " + count(e.variants.size(), "variant") + " \u00d7 " +
                count(e.seeds.size(), "seed") + " = " + count(runner.jobs().size(), "run"));
-  InterruptGuard interrupt;
+  core::InterruptGuard interrupt;
   for (const auto& group : runner.groups()) {
     std::optional<runs::ExperimentRunner::End> end;
     core::Diagnostics problems;
@@ -77,9 +77,9 @@ int run_all(runs::ExperimentRunner& runner, EvaluationFarm& farm, const Experime
     if (code != kExitOk) return code;
     if (end == runs::ExperimentRunner::End::interrupted) {
       progress.finish();
-      err << "adam: " << interrupt_name(InterruptGuard::signal_number())
+      err << "adam: " << core::interrupt_name(core::InterruptGuard::signal_number())
           << "; every run's checkpoint is saved. Resume with:\n  adam experiment --resume " << runner.dir() << "\n";
-      return 128 + InterruptGuard::signal_number();
+      return 128 + core::InterruptGuard::signal_number();
     }
   }
   progress.finish();
@@ -110,9 +110,9 @@ core::Result<std::pair<std::string, runs::Experiment>> setup(const ExperimentOpt
 }  // namespace
 
 int run_experiment(const ExperimentOptions& options, std::ostream& out, std::ostream& err) {
-  auto opened = EvaluationFarm::open(options.mpi, options.workers, options.evaluator, err);
+  auto opened = runs::EvaluationFarm::open(options.mpi, options.workers, options.evaluator, err);
   if (!opened) return fail(err, opened.diagnostics());
-  EvaluationFarm& farm = **opened;
+  runs::EvaluationFarm& farm = **opened;
   if (farm.serves()) return farm.serve(err);
   auto made = setup(options);
   if (!made) {

@@ -3,7 +3,7 @@
 #include <vector>
 
 #include "app/commands.h"
-#include "app/outputs.h"
+#include "core/outputs.h"
 #include "core/atomic_file.h"
 #include "core/files.h"
 #include "core/limits.h"
@@ -32,9 +32,9 @@ int run_export(const ExportOptions& options, std::ostream& out, std::ostream& er
     return kExitUsage;
   }
 
-  std::vector<Output> checked_outputs;
+  std::vector<core::Output> checked_outputs;
   for (const auto& [format, path] : outputs) checked_outputs.push_back({"output", path, {}});
-  if (auto checked = check_outputs({options.robot, options.config}, checked_outputs); !checked) {
+  if (auto checked = core::check_outputs({options.robot, options.config}, checked_outputs); !checked) {
     err << core::format_all(checked.diagnostics());
     return kExitInvalid;
   }

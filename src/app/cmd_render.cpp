@@ -1,8 +1,8 @@
 #include <ostream>
 
 #include "app/commands.h"
-#include "app/image_size.h"
-#include "app/outputs.h"
+#include "core/image_size.h"
+#include "core/outputs.h"
 #include "app/plugins.h"
 #include "core/atomic_file.h"
 #include "core/files.h"
@@ -12,11 +12,11 @@
 namespace adam::app {
 
 int run_render(const RenderOptions& options, std::ostream& out, std::ostream& err) {
-  if (auto checked = check_outputs({options.file, options.shaders}, {{"--png", options.png, {".png"}}}); !checked) {
+  if (auto checked = core::check_outputs({options.file, options.shaders}, {{"--png", options.png, {".png"}}}); !checked) {
     err << core::format_all(checked.diagnostics());
     return kExitInvalid;
   }
-  const auto size = parse_image_size(options.size);
+  const auto size = core::parse_image_size(options.size);
   if (!size) {
     err << core::format_all(size.diagnostics());
     return kExitUsage;
@@ -52,7 +52,7 @@ int run_render(const RenderOptions& options, std::ostream& out, std::ostream& er
     err << options.png << ": error: cannot write the picture (" << written.diagnostics().front().message << ")\n";
     return kExitInvalid;
   }
-  out << options.png << ": " << format_image_size(*size) << " picture of robot '" << loaded->robot.name << "' ("
+  out << options.png << ": " << core::format_image_size(*size) << " picture of robot '" << loaded->robot.name << "' ("
       << options.camera << " camera)\n";
   return kExitOk;
 }

@@ -6,7 +6,7 @@
 #include <ostream>
 
 #include "app/commands.h"
-#include "app/interrupt.h"
+#include "core/interrupt_guard.h"
 #include "app/plugins.h"
 #include "core/numbers.h"
 #include "runs/run_lock.h"
@@ -25,7 +25,7 @@ int write_report(const std::string& dir, std::ostream& out, std::ostream& err) {
   if (!made) {
     err << core::format_all(made.diagnostics()) << "adam: no report was written; the run folder " << dir
         << " is as it was (try again with: adam report " << dir << ")\n";
-    return InterruptGuard::interrupted() ? 128 + InterruptGuard::signal_number() : kExitInvalid;
+    return core::InterruptGuard::interrupted() ? 128 + core::InterruptGuard::signal_number() : kExitInvalid;
   }
   err << core::format_all(made->notes);
   const double took = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -35,7 +35,7 @@ int write_report(const std::string& dir, std::ostream& out, std::ostream& err) {
 }
 
 int run_report(const ReportOptions& options, std::ostream& out, std::ostream& err) {
-  InterruptGuard interrupt;
+  core::InterruptGuard interrupt;
   std::error_code ec;
   if (std::filesystem::is_directory(options.run_dir, ec)) {
     // one process at a time in a run folder

@@ -1,9 +1,9 @@
 #include <ostream>
 
 #include "app/commands.h"
-#include "app/image_size.h"
-#include "app/interrupt.h"
-#include "app/outputs.h"
+#include "core/image_size.h"
+#include "core/interrupt_guard.h"
+#include "core/outputs.h"
 #include "app/plugins.h"
 #include "core/atomic_file.h"
 #include "core/files.h"
@@ -31,11 +31,11 @@ void print_summary(const std::string& name, const sim::EpisodeResult& r, std::os
 
 // every output checked before the simulation runs
 core::Result<bool> check_simulate_outputs(const SimulateOptions& o) {
-  std::vector<Output> outputs;
+  std::vector<core::Output> outputs;
   if (!o.trajectory.empty()) outputs.push_back({"--trajectory", o.trajectory, {".csv"}});
   if (!o.video.empty()) outputs.push_back({"--video", o.video, {".mp4", ".webm"}});
   if (!o.frames.empty()) outputs.push_back({"--frames", o.frames, {}, true});
-  return check_outputs({o.robot, o.config, o.shaders}, outputs);
+  return core::check_outputs({o.robot, o.config, o.shaders}, outputs);
 }
 
 int fail(std::ostream& err, const core::Diagnostics& d, int code = kExitInvalid) {
@@ -62,7 +62,7 @@ int run_simulate(const SimulateOptions& options, std::ostream& out, std::ostream
   render::ShaderSources shaders;
   const MediaPlugin* media = nullptr;
   if (!options.video.empty()) {
-    const auto size = parse_image_size(options.size, true);
+    const auto size = core::parse_image_size(options.size, true);
     const auto camera = render::camera_mode_from_name(options.camera);
     if (!size) return fail(err, size.diagnostics(), kExitUsage);
     const auto opened = media_plugin();
@@ -75,7 +75,7 @@ int run_simulate(const SimulateOptions& options, std::ostream& out, std::ostream
              &shaders};
   }
 
-  InterruptGuard interrupt;
+  core::InterruptGuard interrupt;
   const sim::Recording recording{options.fps};
   sim::Trajectory trajectory;
   const bool record = !options.trajectory.empty() || !options.video.empty();
@@ -84,10 +84,10 @@ int run_simulate(const SimulateOptions& options, std::ostream& out, std::ostream
   else print_summary(loaded->robot.name, result, out);
 
   const auto stopped = [&] {
-    err << "adam: " << interrupt_name(InterruptGuard::signal_number()) << "; nothing more was written\n";
-    return 128 + InterruptGuard::signal_number();
+    err << "adam: " << core::interrupt_name(core::InterruptGuard::signal_number()) << "; nothing more was written\n";
+    return 128 + core::InterruptGuard::signal_number();
   };
-  if (InterruptGuard::interrupted()) return stopped();
+  if (core::InterruptGuard::interrupted()) return stopped();
   if (!options.trajectory.empty()) {
     const auto written = core::write_file_atomic(options.trajectory, runs::trajectory_csv(trajectory));
     if (!written) return fail(err, written.diagnostics());
@@ -98,7 +98,7 @@ int run_simulate(const SimulateOptions& options, std::ostream& out, std::ostream
       movie.still_times = media->stills_every(options.frame_every,
                                               static_cast<double>(trajectory.frames.size()) / trajectory.fps);
     const auto made = media->write_movie(loaded->robot, trajectory, options.video, movie);
-    if (InterruptGuard::interrupted()) {
+    if (core::InterruptGuard::interrupted()) {
       err << core::format_all(made.diagnostics());
       return stopped();
     }

@@ -8,8 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "evo/evaluator.h"
-#include "sim/settings.h"
+#include "runs/evaluation_farm.h"
 
 namespace adam::app {
 
@@ -51,10 +50,8 @@ struct VerifyOptions {
 /// Exit 0 whether the robot is robust or fragile; 1 only for bad input.
 int run_verify(const VerifyOptions& options, std::ostream& out, std::ostream& err);
 
-/// Makes the function that scores one robot under a run's settings and its
-/// evolution.robust_evaluations; empty means runs::sim_evaluator (a caller may wrap it,
-/// e.g. to inject faults).
-using EvaluatorFactory = std::function<evo::EvaluateOne(const sim::Settings&, int robust_evaluations)>;
+/// How robots are scored (runs/evaluation_farm.h); empty: by simulation.
+using EvaluatorFactory = runs::EvaluatorFactory;
 
 struct EvolveOptions {
   std::string config;           ///< TOML config; empty = defaults

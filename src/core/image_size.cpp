@@ -1,10 +1,10 @@
-#include "app/image_size.h"
+#include "core/image_size.h"
 
 #include <charconv>
 
 #include "core/image.h"
 
-namespace adam::app {
+namespace adam::core {
 
 namespace {
 
@@ -36,4 +36,4 @@ std::string format_image_size(const ImageSize& size) {
   return std::to_string(size.width) + "x" + std::to_string(size.height);
 }
 
-}  // namespace adam::app
+}  // namespace adam::core

@@ -7,7 +7,7 @@
 
 #include "core/result.h"
 
-namespace adam::app {
+namespace adam::core {
 
 struct ImageSize {
   int width = 640;   ///< px
@@ -19,4 +19,4 @@ core::Result<ImageSize> parse_image_size(std::string_view text, bool even = fals
 
 std::string format_image_size(const ImageSize& size);
 
-}  // namespace adam::app
+}  // namespace adam::core

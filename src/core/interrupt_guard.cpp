@@ -1,4 +1,4 @@
-#include "app/interrupt.h"
+#include "core/interrupt_guard.h"
 
 #include <unistd.h>
 
@@ -10,7 +10,7 @@
 
 #include "core/interrupt.h"
 
-namespace adam::app {
+namespace adam::core {
 
 namespace {
 
@@ -64,4 +64,4 @@ std::string interrupt_name(int signal_number) {
   return signal_number == SIGTERM ? "stopped by SIGTERM" : "interrupted";
 }
 
-}  // namespace adam::app
+}  // namespace adam::core

@@ -6,7 +6,7 @@
 
 #include <string>
 
-namespace adam::app {
+namespace adam::core {
 
 class InterruptGuard {
  public:
@@ -26,4 +26,4 @@ class InterruptGuard {
 /// "interrupted" or "stopped by SIGTERM", for messages.
 std::string interrupt_name(int signal_number);
 
-}  // namespace adam::app
+}  // namespace adam::core

@@ -1,4 +1,4 @@
-#include "app/outputs.h"
+#include "core/outputs.h"
 
 #include <sys/stat.h>
 #include <unistd.h>
@@ -6,7 +6,7 @@
 #include <algorithm>
 #include <filesystem>
 
-namespace adam::app {
+namespace adam::core {
 
 namespace fs = std::filesystem;
 
@@ -70,4 +70,4 @@ core::Result<bool> check_outputs(const std::vector<std::string>& inputs, const s
   return true;
 }
 
-}  // namespace adam::app
+}  // namespace adam::core

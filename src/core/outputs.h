@@ -8,7 +8,7 @@
 
 #include "core/result.h"
 
-namespace adam::app {
+namespace adam::core {
 
 struct Output {
   std::string option;                   ///< "--video", for messages
@@ -20,4 +20,4 @@ struct Output {
 /// The first problem with `outputs`, given the command's `inputs` (files and folders it reads).
 core::Result<bool> check_outputs(const std::vector<std::string>& inputs, const std::vector<Output>& outputs);
 
-}  // namespace adam::app
+}  // namespace adam::core

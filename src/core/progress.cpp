@@ -1,11 +1,11 @@
-#include "app/progress.h"
+#include "core/progress.h"
 
 #include <cmath>
 #include <ostream>
 
 #include "core/numbers.h"
 
-namespace adam::app {
+namespace adam::core {
 
 std::string Progress::duration(double seconds) {
   const long s = std::lround(std::max(0.0, seconds));
@@ -42,4 +42,4 @@ void Progress::finish() {
   m_open = false;
 }
 
-}  // namespace adam::app
+}  // namespace adam::core

@@ -5,7 +5,7 @@
 #include <iosfwd>
 #include <string>
 
-namespace adam::app {
+namespace adam::core {
 
 class Progress {
  public:
@@ -29,4 +29,4 @@ class Progress {
   bool m_open = false;  ///< a progress line is on screen and not ended
 };
 
-}  // namespace adam::app
+}  // namespace adam::core

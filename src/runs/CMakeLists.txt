@@ -18,10 +18,11 @@ add_library(adam_runs STATIC
   sim_evaluator.cpp
   trajectory_csv.cpp
   episode_json.cpp
-  verification_json.cpp)
+  verification_json.cpp
+  evaluation_farm.cpp)
 find_package(tomlplusplus REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
-target_link_libraries(adam_runs PUBLIC adam_script adam_sim adam_evo
+target_link_libraries(adam_runs PUBLIC adam_script adam_sim adam_evo adam_farm
   PRIVATE tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)
 adam_embed_text(adam_runs ${CMAKE_CURRENT_BINARY_DIR}/baselines_embedded.cpp runs/baselines.h
   adam::runs::embedded_baselines

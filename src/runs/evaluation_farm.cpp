@@ -1,14 +1,13 @@
-#include "app/evaluation.h"
+#include "runs/evaluation_farm.h"
 
 #include <csignal>
 #include <ostream>
 
-#include "app/plugins.h"
 #include "farm/mpi_launcher.h"
 #include "farm/process_pool.h"
 #include "runs/sim_evaluator.h"
 
-namespace adam::app {
+namespace adam::runs {
 
 namespace {
 // what rank 0 broadcasts: the settings of the next stretch of work, or the end of it
@@ -41,7 +40,7 @@ core::Result<std::unique_ptr<EvaluationFarm>> EvaluationFarm::open(bool mpi, std
                                                                    EvaluatorFactory evaluator, std::ostream& err) {
   std::unique_ptr<EvaluationFarm> farm(new EvaluationFarm(workers, std::move(evaluator)));
   if (!mpi && !farm::launched_by_mpi()) return farm;
-  const auto plugin = mpi_plugin();
+  const auto plugin = farm::mpi_plugin();
   if (!plugin) return plugin.diagnostics();
   farm->m_mpi = std::make_unique<MpiSession>(**plugin);
   if (workers && farm->m_mpi->rank() == 0 && farm->m_mpi->size() >= 2)
@@ -61,9 +60,9 @@ bool EvaluationFarm::serves() const { return m_mpi && m_mpi->rank() > 0; }
 
 bool EvaluationFarm::under_mpi() const { return m_mpi && m_mpi->size() >= 2; }
 
-evo::EvaluateOne EvaluationFarm::scoring(const runs::RunConfig& config) const {
+evo::EvaluateOne EvaluationFarm::scoring(const RunConfig& config) const {
   const int episodes = config.evolution.robust_evaluations;
-  return m_evaluator ? m_evaluator(config.simulation, episodes) : runs::sim_evaluator(config.simulation, episodes);
+  return m_evaluator ? m_evaluator(config.simulation, episodes) : sim_evaluator(config.simulation, episodes);
 }
 
 int EvaluationFarm::serve(std::ostream& err) {
@@ -72,12 +71,12 @@ int EvaluationFarm::serve(std::ostream& err) {
   std::signal(SIGTERM, SIG_IGN);
   for (;;) {
     const std::string message = m_mpi->plugin().broadcast_from_root("");
-    if (message == kCouldNotStart) return kExitInvalid;
-    if (message == kNoMoreWork) return kExitOk;
-    const auto config = runs::parse_config(message.substr(1), "settings from rank 0");
+    if (message == kCouldNotStart) return 1;
+    if (message == kNoMoreWork) return 0;
+    const auto config = parse_config(message.substr(1), "settings from rank 0");
     if (!config) {
       err << core::format_all(config.diagnostics());
-      return kExitInvalid;
+      return 1;
     }
     m_mpi->plugin().serve_rank(scoring(*config), config->evolution.worker_time_limit);
   }
@@ -91,10 +90,10 @@ void EvaluationFarm::abandon() {
 // worker processes evaluate; fork() happens before anything starts threads. A --workers
 // override changes no result, so the config and the checkpoint keep the configured
 // count; run.json records the one used.
-int EvaluationFarm::run(const runs::RunConfig& config, const EvaluationWork& work) {
+int EvaluationFarm::run(const RunConfig& config, const EvaluationWork& work) {
   // a single rank keeps the worker processes, and with them the crash and hang guards
   if (under_mpi()) {
-    m_mpi->plugin().broadcast_from_root(kSettings + runs::write_config(config));
+    m_mpi->plugin().broadcast_from_root(kSettings + write_config(config));
     const auto evaluator = m_mpi->plugin().make_evaluator(m_mpi->size());
     return work(*evaluator, m_mpi->size() - 1);  // ranks 1 … size-1 evaluate
   }
@@ -104,4 +103,4 @@ int EvaluationFarm::run(const runs::RunConfig& config, const EvaluationWork& wor
   return work(pool, pool.workers());
 }
 
-}  // namespace adam::app
+}  // namespace adam::runs

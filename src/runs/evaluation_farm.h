@@ -11,21 +11,26 @@
 // Rank 0 sends each set of settings to the other ranks as it starts it, and tells them
 // when there are no more; they touch no file. A single rank (or --mpi without a launcher)
 // evaluates in worker processes as without MPI. MPI lives in libadam_mpi.so, opened only
-// here (app/plugins.h).
+// here (farm/mpi_launcher.h).
 
 #include <functional>
 #include <iosfwd>
 #include <memory>
 #include <optional>
 
-#include "app/commands.h"
 #include "core/result.h"
 #include "evo/evaluator.h"
 #include "runs/config.h"
+#include "sim/settings.h"
 
-namespace adam::app {
+namespace adam::runs {
 
 class MpiSession;
+
+/// How robots are scored: the function for the simulation settings and
+/// evolution.robust_evaluations. Empty means runs::sim_evaluator; a caller may wrap it,
+/// e.g. to inject faults in tests.
+using EvaluatorFactory = std::function<evo::EvaluateOne(const sim::Settings&, int robust_evaluations)>;
 
 /// What runs once an evaluator is ready: given it and its number of workers, it returns
 /// the command's exit code.
@@ -56,7 +61,7 @@ class EvaluationFarm {
   /// `work` with robots evaluated under `config`'s settings and time limit: a pool of
   /// worker processes made for it (fork() happens before `work` starts anything else), or
   /// the MPI ranks.
-  int run(const runs::RunConfig& config, const EvaluationWork& work);
+  int run(const RunConfig& config, const EvaluationWork& work);
 
   /// Rank 0 has no more work for the other ranks: they end (exit 0). The destructor
   /// says so too, unless abandon() or done() has.
@@ -67,7 +72,7 @@ class EvaluationFarm {
 
  private:
   EvaluationFarm(std::optional<int> workers, EvaluatorFactory evaluator);
-  evo::EvaluateOne scoring(const runs::RunConfig& config) const;
+  evo::EvaluateOne scoring(const RunConfig& config) const;
 
   std::optional<int> m_workers;
   EvaluatorFactory m_evaluator;
@@ -75,4 +80,4 @@ class EvaluationFarm {
   bool m_told = false;                      ///< the other ranks know there is no more work
 };
 
-}  // namespace adam::app
+}  // namespace adam::runs
