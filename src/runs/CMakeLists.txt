@@ -19,7 +19,8 @@ add_library(adam_runs STATIC
   trajectory_csv.cpp
   episode_json.cpp
   verification_json.cpp
-  evaluation_farm.cpp)
+  evaluation_farm.cpp
+  robot_file.cpp)
 find_package(tomlplusplus REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 target_link_libraries(adam_runs PUBLIC adam_script adam_sim adam_evo adam_farm

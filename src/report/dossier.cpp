@@ -1,0 +1,128 @@
+#include "report/dossier.h"
+
+#include <filesystem>
+#include <system_error>
+
+#include "core/machine.h"
+#include "core/version.h"
+#include "media/views.h"
+#include "report/gait_diagram.h"
+#include "report/joint_traces.h"
+#include "report/replay.h"
+#include "report/stage.h"
+#include "report/templates.h"
+#include "runs/trajectory_csv.h"
+#include "script/printer.h"
+#include "sim/episode.h"
+#include "sim/gait.h"
+#include "sim/rigid_bodies.h"
+
+namespace adam::report {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+// frames per second of the recording: 50 divides the physics rate at every dt the examples
+// use, and resolves footfalls to 20 ms; the movies resample it to their own rate
+constexpr double kRecordFps = 50.0;
+constexpr int kMovieWidth = 640;   // px, each camera's movie and the composite
+constexpr int kMovieHeight = 480;  // px
+
+std::uintmax_t folder_bytes(const std::string& dir) {
+  std::uintmax_t bytes = 0;
+  std::error_code ec;
+  for (const auto& e : fs::recursive_directory_iterator(dir, ec))
+    if (e.is_regular_file(ec)) bytes += e.file_size(ec);
+  return bytes;
+}
+
+DossierVerdict measured_verdict(const robot::Robot& robot, const sim::Settings& settings) {
+  const sim::Verification v = sim::verify(robot, settings);
+  DossierVerdict d;
+  d.robust = v.robust;
+  d.worst_ratio = v.worst_ratio;
+  d.worst_condition = v.worst_condition;
+  d.origin = "measured for this dossier";
+  d.conditions = v.conditions;
+  return d;
+}
+
+// the three cameras' movies and their composite
+core::Result<bool> film(const DossierRobot& r, const sim::Trajectory& trajectory, const ReportStage& stage,
+                        DossierPage& page) {
+  const std::vector<std::pair<render::CameraMode, std::string>> cameras = {
+      {render::CameraMode::chase, "chase camera"}, {render::CameraMode::side, "side camera"},
+      {render::CameraMode::top, "top camera"}};
+  std::vector<media::View> views;
+  for (const auto& [mode, label] : cameras) {
+    auto path = stage.path(std::string(render::camera_mode_name(mode)) + ".mp4");
+    if (!path) return path.diagnostics();
+    views.push_back({mode, *path});
+  }
+  auto composite = stage.path("views.mp4");
+  if (!composite) return composite.diagnostics();
+  media::MovieOptions options;
+  options.width = kMovieWidth;
+  options.height = kMovieHeight;
+  auto made = media::write_views(r.robot, trajectory, views, *composite, options);
+  if (!made) return made.diagnostics();
+  const auto name = [](const std::string& path) { return fs::path(path).filename().string(); };
+  page.views = DossierMovie{name(made->composite.path), "the three cameras", kMovieWidth, kMovieHeight};
+  for (std::size_t i = 0; i < cameras.size(); ++i)
+    page.movies.push_back({name(made->movies[i].path), cameras[i].second, kMovieWidth / 2, kMovieHeight / 2});
+  return true;
+}
+
+}  // namespace
+
+core::Result<MadeDossier> make_dossier(const DossierRobot& r, const std::string& dir) {
+  auto stage = ReportStage::open_folder(dir);
+  if (!stage) return stage.diagnostics();
+  MadeDossier made;
+
+  DossierPage page;
+  page.name = r.robot.name;
+  page.source = r.source;
+  page.generator = std::string("adam ") + core::version();
+  page.generated = core::utc_now();
+  page.settings = r.settings;
+  page.robot = &r.robot;
+  page.paths = r.paths.empty() ? robot::default_names(r.robot) : r.paths;
+  page.lineage = r.lineage;
+
+  const sim::Recording recording{kRecordFps};
+  sim::Trajectory trajectory;
+  page.episode = sim::simulate(r.robot, r.settings, sim::Condition{}, &recording, &trajectory, &page.paths);
+  page.gait = sim::gait_stats(trajectory);
+  page.mass = trajectory.total_mass;
+  page.verdict = r.verdict ? *r.verdict : measured_verdict(r.robot, r.settings);
+
+  if (auto filmed = film(r, trajectory, *stage, page); !filmed) return filmed.diagnostics();
+  if (auto replay = write_replay(stage->folder(), r.robot, trajectory); !replay) return replay.diagnostics();
+  page.replay = "replay.html";
+  page.gait_svg = "gait.svg";
+  if (auto w = stage->write(page.gait_svg, gait_diagram_svg(trajectory, page.gait)); !w) return w.diagnostics();
+  if (!trajectory.hinge_modules.empty()) {
+    page.joints_svg = "joints.svg";
+    if (auto w = stage->write(page.joints_svg, joint_traces_svg(trajectory)); !w) return w.diagnostics();
+  }
+  page.script = r.script.empty() ? script::print_robot(r.robot) : r.script;
+  page.script_file = "robot.adam";
+  if (auto w = stage->write(page.script_file, page.script); !w) return w.diagnostics();
+  if (auto w = stage->write("trajectory.csv", runs::trajectory_csv(trajectory)); !w) return w.diagnostics();
+  page.downloads = {{"robot.adam", "the script (robot.adam)"},
+                    {"trajectory.csv", "the recorded episode (trajectory.csv, columns in docs/trajectory.md)"},
+                    {"views.mp4", "the composite movie (views.mp4)"}};
+  if (auto w = stage->write("style.css", std::string(template_text("style.css"))); !w) return w.diagnostics();
+  if (auto w = stage->write("index.html", render_dossier_page(template_text("dossier.html"), page)); !w)
+    return w.diagnostics();
+  made.distance = page.gait.distance;
+  made.bytes = folder_bytes(stage->folder());
+  auto index = stage->commit();
+  if (!index) return index.diagnostics();
+  made.index = *index;
+  return made;
+}
+
+}  // namespace adam::report
