@@ -15,7 +15,7 @@ ADAM    := $(BUILD)/adam
 PACKAGES      := cmake make g++ pkg-config libeigen3-dev libcli11-dev libtomlplusplus-dev \
                  nlohmann-json3-dev libode-dev libosmesa6-dev libopencv-dev libpng-dev ffmpeg \
                  libkainjow-mustache-dev libopenmpi-dev openmpi-bin libgtest-dev libbenchmark-dev \
-                 libboost-math-dev
+                 libboost-math-dev libjs-three
 TEST_PACKAGES := $(PACKAGES) chromium clang-14 libclang-rt-14-dev
 # the exports are read back by MuJoCo and by check_urdf
 TEST_PACKAGES += libmujoco-dev liburdfdom-tools

@@ -104,11 +104,13 @@ adam_test(evo_tests evo/config_test.cpp evo/random_robot_test.cpp evo/mutation_t
 set(ADAM_TEST_LIBS adam_farm)
 adam_test(farm_tests farm/process_pool_test.cpp)
 
-# the report's pages and plots are read back with libxml2's XML parser
+# the report's pages and plots are read back with libxml2's XML parser, the replay page
+# in headless Chromium (support/chromium.h needs OpenCV's headers)
 find_package(LibXml2 REQUIRED)
-set(ADAM_TEST_LIBS adam_report LibXml2::LibXml2)
+set(ADAM_TEST_LIBS adam_report LibXml2::LibXml2 ${OpenCV_LIBS})
 adam_test(report_tests report/ticks_test.cpp report/format_test.cpp report/lineage_test.cpp report/plot_test.cpp
-  report/page_test.cpp report/summary_test.cpp)
+  report/page_test.cpp report/summary_test.cpp report/replay_test.cpp report/dossier_plots_test.cpp
+  report/replay_browser_test.cpp)
 
 # `adam report` on a real run, made once by the report_run fixture: a small evolution
 # whose last step writes the report; the browser tests open it in headless Chromium

@@ -12,4 +12,10 @@ std::string_view template_text(std::string_view name) {
   throw std::logic_error("no template '" + std::string(name) + "' compiled into adam");
 }
 
+std::string_view library_text(std::string_view name) {
+  for (const auto& t : embedded_libraries())
+    if (t.name == name) return t.text;
+  throw std::logic_error("no library '" + std::string(name) + "' compiled into adam");
+}
+
 }  // namespace adam::report
