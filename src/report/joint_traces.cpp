@@ -38,6 +38,9 @@ std::string module_path(const sim::Trajectory& t, int module) {
   return m < t.modules.size() ? t.modules[m] : "m" + std::to_string(module);
 }
 
+// the hinge's whole range, its stops at the strip's edges
+const Axis kAngleAxis{-robot::kMaxAngle, robot::kMaxAngle, robot::kMaxAngle, {-robot::kMaxAngle, 0.0, robot::kMaxAngle}, 0};
+
 std::string seconds_text(double v) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.2f", v);
@@ -55,11 +58,14 @@ struct Strip {
 // the strip's y axis: its ticks, grid and label
 Strip strip(Svg& svg, double top, const Axis& axis, const std::string& label) {
   Strip s{top, axis};
-  for (const double t : {axis.lo, axis.hi, 0.0}) {
-    if (t < axis.lo || t > axis.hi) continue;
-    svg.line(kLeft, s.y(t), kWidth - kRight, s.y(t), {t == 0.0 ? "#c9ced6" : kGrid, 1.0, ""});
-    svg.text(kLeft - 6.0, s.y(t) + 4.0, tick_label(axis, t), {10.0, Anchor::end, kLabel});
+  // the ends' labels inside the strip, so that neighbouring strips' labels do not collide
+  svg.text(kLeft - 6.0, s.y(axis.hi) + 8.0, tick_label(axis, axis.hi), {10.0, Anchor::end, kLabel});
+  svg.text(kLeft - 6.0, s.y(axis.lo) - 1.0, tick_label(axis, axis.lo), {10.0, Anchor::end, kLabel});
+  if (axis.lo < 0.0 && axis.hi > 0.0) {
+    svg.line(kLeft, s.y(0.0), kWidth - kRight, s.y(0.0), {"#c9ced6", 1.0, ""});
+    svg.text(kLeft - 6.0, s.y(0.0) + 3.5, tick_label(axis, 0.0), {10.0, Anchor::end, kLabel});
   }
+  svg.line(kLeft, s.y(axis.hi), kWidth - kRight, s.y(axis.hi), {kGrid, 1.0, ""});
   svg.text(14.0, top + kStrip / 2.0, label, {10.0, Anchor::middle, kLabel, false, -90.0});
   const Stroke frame{kFrame, 1.0, ""};
   svg.line(kLeft, top, kLeft, top + kStrip, frame);
@@ -111,13 +117,15 @@ std::string joint_traces_svg(const sim::Trajectory& trajectory) {
       svg.rect(kLeft, top + kTitle, px(std::min(trajectory.settle, t1)) - kLeft, 3.0 * kStrip + 2.0 * kGap,
                "#f4f6f9");
     svg.text(kLeft, top + kTitle - 6.0, path, {12.0, Anchor::start, kLabel, true});
+    svg.text(kWidth - kRight, top + kTitle - 6.0, "blue: angle, grey dashed: target, red dot: at its stop",
+             {10.0, Anchor::end, "#5b6573"});
     for (const double t : time.ticks) {
       if (t < t0 - 1e-9 || t > t1 + 1e-9) continue;
       svg.line(px(t), top + kTitle, px(t), top + kTitle + 3.0 * kStrip + 2.0 * kGap, {kGrid, 1.0, ""});
       svg.text(px(t), top + kPanel - kTicks + 14.0, tick_label(time, t), {10.0, Anchor::middle, kLabel});
     }
 
-    const Strip a = strip(svg, top + kTitle, nice_axis(-robot::kMaxAngle, robot::kMaxAngle, 2), "angle (°)");
+    const Strip a = strip(svg, top + kTitle, kAngleAxis, "angle (°)");
     series(a, h, target, {kTarget, 1.2, "4 3"}, path + " target");
     series(a, h, angle, {kActual, 1.5, ""}, path + " angle");
     bool at_stop = false;

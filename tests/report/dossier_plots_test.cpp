@@ -5,11 +5,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <map>
 #include <sstream>
 
 #include "report/gait_diagram.h"
 #include "report/joint_traces.h"
+#include "support/files.h"
 #include "support/xml_check.h"
 
 namespace adam::report {
@@ -56,6 +58,12 @@ sim::GaitStats contacts() {
   return g;
 }
 
+// the drawing, in the build folder for a person to look at
+void leave(const std::string& name, const std::string& text) {
+  std::filesystem::create_directories("dossier_plots");
+  testing::write_file(std::filesystem::path("dossier_plots") / name, text);
+}
+
 struct Bar {
   double x, y, w;
   std::string label;
@@ -72,6 +80,7 @@ std::vector<Bar> bars(const XmlDocument& doc) {
 
 TEST(GaitDiagram, DrawsEveryContactWhereItsIntervalLies) {
   const std::string text = gait_diagram_svg(two_modules(), contacts());
+  leave("gait_diagram.svg", text);
   XmlDocument doc(text);
   ASSERT_TRUE(doc.ok()) << doc.error();
   const auto b = bars(doc);
@@ -106,7 +115,9 @@ TEST(GaitDiagram, EmptyStatsStillDraw) {
 
 TEST(JointTraces, OnePanelPerHingeWithItsSeriesAndStops) {
   const auto t = two_modules();
-  XmlDocument doc(joint_traces_svg(t));
+  const std::string text = joint_traces_svg(t);
+  leave("joint_traces.svg", text);
+  XmlDocument doc(text);
   ASSERT_TRUE(doc.ok()) << doc.error();
   EXPECT_EQ(doc.values("//*[local-name()='rect'][@class='joint']/@data-label"),
             (std::vector<std::string>{"body", "tail"}));
