@@ -13,7 +13,7 @@ ADAM    := $(BUILD)/adam
 
 # Debian packages needed to build and run; the tests need a few more
 PACKAGES      := cmake make g++ pkg-config libeigen3-dev libcli11-dev libtomlplusplus-dev \
-                 nlohmann-json3-dev libode-dev libosmesa6-dev libopencv-dev libpng-dev ffmpeg \
+                 nlohmann-json3-dev libode-dev libosmesa6-dev libopencv-dev libavformat-dev libpng-dev ffmpeg \
                  libkainjow-mustache-dev libopenmpi-dev openmpi-bin libgtest-dev libbenchmark-dev \
                  libboost-math-dev
 TEST_PACKAGES := $(PACKAGES) chromium clang-14 libclang-rt-14-dev

@@ -35,7 +35,7 @@ const std::map<std::string, std::set<std::string>> kAllowed = {
 // the include prefix of each third-party library, and the one subsystem that may use it
 const std::map<std::string, std::string> kOwner = {
     {"Eigen/", "core"},  {"ode/", "sim"},       {"mpi.h", "farm"},      {"GL/", "render"},
-    {"opencv2/", "video"}, {"png.h", "video"},  {"toml++/", "runs"},    {"nlohmann/", "runs"},
+    {"opencv2/", "video"}, {"png.h", "video"},  {"libavformat/", "video"}, {"libavutil/", "video"},  {"toml++/", "runs"},    {"nlohmann/", "runs"},
     {"kainjow/", "report"}, {"CLI/", "app"},     {"boost/", "stats"},
 };
 

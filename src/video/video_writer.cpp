@@ -17,6 +17,7 @@
 #include <opencv2/videoio.hpp>
 
 #include "core/interrupt.h"
+#include "video/detail/faststart.h"
 
 namespace adam::video {
 
@@ -227,6 +228,26 @@ core::Result<std::string> VideoWriter::finish() {
     ::unlink(v.temp.c_str());
     v.finished = true;
     return error(v.path, "the encoder wrote nothing; the movie was not written");
+  }
+  // an MP4 gets its index ahead of the data under a second temp name, which replaces the first
+  if (v.codec.extension == ".mp4") {
+    const std::string fast = temp_name(v.path, v.codec.extension);
+    const core::TempFileMark fast_mark(fast);
+    const std::string failure = detail::remux_faststart(v.temp, fast);
+    ::unlink(v.temp.c_str());
+    if (!failure.empty()) {
+      ::unlink(fast.c_str());
+      v.finished = true;
+      return error(v.path, failure + "; the movie was not written");
+    }
+    if (::rename(fast.c_str(), v.path.c_str()) != 0) {
+      const std::string reason = std::strerror(errno);
+      ::unlink(fast.c_str());
+      v.finished = true;
+      return error(v.path, "cannot rename the finished movie into place: " + reason);
+    }
+    v.finished = true;
+    return v.path;
   }
   if (::rename(v.temp.c_str(), v.path.c_str()) != 0) {
     const std::string reason = std::strerror(errno);

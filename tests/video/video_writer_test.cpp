@@ -6,8 +6,11 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
 
+#include "support/mp4_boxes.h"
 #include "support/video_probe.h"
+#include "video/detail/faststart.h"
 
 namespace adam::video {
 namespace {
@@ -77,6 +80,40 @@ TEST_F(Video, WritesH264InMp4WithEveryFrame) {
   const cv::Vec3b px = info.first.at<cv::Vec3b>(60, 100);
   EXPECT_NEAR(px[0], 200, 12);
   EXPECT_NEAR(px[2], 40, 12);
+}
+
+TEST_F(Video, AnMp4HasItsIndexBeforeItsDataAndStillDecodes) {
+  const std::string path = dir + "/fast.mp4";
+  auto writer = VideoWriter::open(path, small());
+  ASSERT_TRUE(writer.ok()) << core::format_all(writer.diagnostics());
+  for (int k = 0; k < 40; ++k) ASSERT_TRUE(writer->write(frame(160, 120, k)).ok());
+  ASSERT_TRUE(writer->finish().ok());
+  EXPECT_EQ(files(), 1) << "neither temporary file is left";
+
+  const auto boxes = testing::mp4_top_level_boxes(path);
+  const std::string types = testing::box_types(boxes);
+  ASSERT_FALSE(boxes.empty());
+  EXPECT_EQ(boxes.front().type, "ftyp") << types;
+  const auto moov = types.find("moov");
+  const auto mdat = types.find("mdat");
+  ASSERT_NE(moov, std::string::npos) << types;
+  ASSERT_NE(mdat, std::string::npos) << types;
+  EXPECT_LT(moov, mdat) << types;
+  EXPECT_EQ(types.find("!bad"), std::string::npos) << types;
+  EXPECT_EQ(boxes.back().offset + boxes.back().size, fs::file_size(path)) << "the boxes cover the file";
+
+  const auto info = testing::probe_movie(path);
+  ASSERT_TRUE(info.opened);
+  EXPECT_EQ(info.frames, 40);
+  EXPECT_NEAR(info.fps, 30.0, 0.01);
+  EXPECT_EQ(testing::ffprobe_codec(path), "h264");
+}
+
+TEST_F(Video, TheFastStartCopyOfSomethingNotAMovieFails) {
+  const std::string junk = dir + "/junk.mp4";
+  { std::ofstream(junk) << "this is not a movie"; }
+  const std::string why = detail::remux_faststart(junk, dir + "/out.mp4");
+  EXPECT_NE(why.find("cannot read the encoded movie back"), std::string::npos) << why;
 }
 
 TEST_F(Video, TheFrameRateSetsTheLength) {

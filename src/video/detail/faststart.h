@@ -1,0 +1,15 @@
+#pragma once
+// MP4 with its index first. OpenCV's FFmpeg backend writes the index (moov) after the
+// media data (mdat), so a browser must fetch the whole file before it can play; copying
+// the streams through libavformat's MP4 muxer with movflags=+faststart moves moov ahead.
+
+#include <string>
+
+namespace adam::video::detail {
+
+/// Copies the streams of the MP4 `in` into a new MP4 `out` whose moov precedes its mdat
+/// (no re-encoding). An empty string on success, else why not; `out` may then hold a
+/// partial file, which the caller removes.
+std::string remux_faststart(const std::string& in, const std::string& out);
+
+}  // namespace adam::video::detail
