@@ -37,7 +37,7 @@ adam_test(render_tests render/render_test.cpp render/errors_test.cpp render/came
 # the video tests read movies back with OpenCV and ffprobe
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc videoio)
 set(ADAM_TEST_LIBS adam_video ${OpenCV_LIBS})
-adam_test(video_tests video/png_test.cpp video/video_writer_test.cpp video/caption_test.cpp)
+adam_test(video_tests video/png_test.cpp video/video_writer_test.cpp video/caption_test.cpp video/labels_test.cpp)
 
 # the plugins beside the test executables, which open them as adam does (src/app/plugins.h)
 get_property(ADAM_PLUGINS GLOBAL PROPERTY ADAM_PLUGINS)
@@ -55,7 +55,7 @@ target_link_libraries(adam_with_faults PRIVATE adam_app)
 add_dependencies(adam_with_faults adam_test_plugins)
 
 set(ADAM_TEST_LIBS adam_media adam_script ${OpenCV_LIBS})
-adam_test(media_tests media/scene_test.cpp media/movie_test.cpp)
+adam_test(media_tests media/scene_test.cpp media/movie_test.cpp media/views_test.cpp media/race_test.cpp)
 
 set(ADAM_TEST_LIBS adam_runs)
 adam_test(runs_tests runs/config_test.cpp runs/saved_robots_test.cpp runs/experiment_test.cpp
@@ -67,7 +67,7 @@ set(ADAM_TEST_LIBS adam_app adam_media ${OpenCV_LIBS})
 adam_test(app_tests app/cli_test.cpp app/examples_test.cpp app/simulate_test.cpp
   app/fuzz_replay_test.cpp fuzz/checks.cpp layering_test.cpp docs_test.cpp
   app/render_command_test.cpp app/evolve_test.cpp app/mpi_test.cpp app/faults_test.cpp app/hardening_test.cpp
-  app/startup_test.cpp app/verify_test.cpp)
+  app/startup_test.cpp app/verify_test.cpp app/race_command_test.cpp)
 add_dependencies(app_tests adam adam_with_faults adam_test_plugins)
 
 set(ADAM_TEST_LIBS adam_sim adam_script)

@@ -4,5 +4,9 @@ add_library(adam_media STATIC
   movie.cpp
   still.cpp
   film.cpp
+  views.cpp
+  race.cpp
+  detail/frames.cpp
+  detail/stills.cpp
   shader_files.cpp)
 target_link_libraries(adam_media PUBLIC adam_sim adam_render adam_video)

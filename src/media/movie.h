@@ -22,6 +22,8 @@ struct MovieOptions {
   /// s since the movie's start, ascending: each still is the first frame at or after its time
   std::vector<double> still_times;
   const render::ShaderSources* shaders = nullptr;  ///< nullptr: the built-in shaders
+  /// a text per module drawn next to it (e.g. script::Loaded::paths); empty: none
+  std::vector<std::string> labels;
 };
 
 /// Still times every `every` seconds from the start of a movie of `duration` seconds.

@@ -1,7 +1,9 @@
 #include "media/still.h"
 
+#include "media/detail/frames.h"
 #include "media/scene.h"
 #include "render/shaders.h"
+#include "video/caption.h"
 #include "video/png.h"
 
 namespace adam::media {
@@ -15,13 +17,21 @@ constexpr double kStillMargin = 1.05;     // the whole bounding sphere in view, 
 }  // namespace
 
 core::Result<core::Image> render_still(render::Renderer& renderer, const robot::Robot& robot,
-                                       render::CameraDef camera, const robot::Geometry& geometry) {
+                                       render::CameraDef camera, const robot::Geometry& geometry,
+                                       const std::vector<std::string>& labels) {
+  if (auto ok = detail::check_labels(robot, labels, robot.name); !ok) return ok.diagnostics();
   const robot::Assembly assembly = robot::assemble(robot, geometry);
   render::Scene scene = make_scene(robot, assembly.cubes, geometry.edge);
   camera.aspect = static_cast<double>(renderer.width()) / renderer.height();
   render::CameraRig rig(camera);
   scene.camera = rig.update(render::bounding_sphere(scene.cubes), 0.0);
-  return renderer.render(scene);
+  auto image = renderer.render(scene);
+  if (!image || labels.empty()) return image;
+  sim::TrajectoryFrame rest;
+  rest.cubes = assembly.cubes;
+  video::draw_labels(*image, detail::module_labels(scene.camera, renderer.width(), renderer.height(), rest,
+                                                   geometry.edge, labels));
+  return image;
 }
 
 core::Result<StillCamera> StillCamera::create() {

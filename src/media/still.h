@@ -2,6 +2,7 @@
 // Pictures of a robot at rest: what `adam render` draws, and the report's cards.
 
 #include <string>
+#include <vector>
 
 #include "core/image.h"
 #include "core/result.h"
@@ -16,9 +17,11 @@ inline constexpr int kStillWidth = 480;   ///< px, of StillCamera's pictures
 inline constexpr int kStillHeight = 360;  ///< px
 
 /// `robot` assembled at rest, drawn by `renderer` through the camera `camera` describes
-/// (its aspect is taken from the renderer).
+/// (its aspect is taken from the renderer), with `labels` (none, or a text per module)
+/// next to the modules.
 core::Result<core::Image> render_still(render::Renderer& renderer, const robot::Robot& robot,
-                                       render::CameraDef camera, const robot::Geometry& geometry = {});
+                                       render::CameraDef camera, const robot::Geometry& geometry = {},
+                                       const std::vector<std::string>& labels = {});
 
 /// Draws robots at rest into PNG pictures of kStillWidth x kStillHeight, framed closer
 /// than a movie: a card shows the body, not the ground.

@@ -8,7 +8,11 @@ namespace adam::render {
 
 namespace {
 
-double tilt_of(const CameraDef& def) { return def.mode == CameraMode::top ? 0.0 : core::deg_to_rad(def.tilt); }
+// the side camera looks level from -y, whatever the def's angles say
+constexpr double kSideAzimuth = -90.0;  // deg
+
+bool level(const CameraDef& def) { return def.mode == CameraMode::top || def.mode == CameraMode::side; }
+double tilt_of(const CameraDef& def) { return level(def) ? 0.0 : core::deg_to_rad(def.tilt); }
 
 // the angle from the subject's centre to the nearest edge of the picture, so that a
 // sphere there fits both ways
@@ -49,6 +53,7 @@ Sphere bounding_sphere(const std::vector<Cube>& cubes) {
 std::string_view camera_mode_name(CameraMode mode) {
   switch (mode) {
     case CameraMode::chase: return "chase";
+    case CameraMode::side: return "side";
     case CameraMode::top: return "top";
     case CameraMode::fixed: return "fixed";
   }
@@ -56,7 +61,7 @@ std::string_view camera_mode_name(CameraMode mode) {
 }
 
 std::optional<CameraMode> camera_mode_from_name(std::string_view name) {
-  for (CameraMode m : {CameraMode::chase, CameraMode::top, CameraMode::fixed})
+  for (CameraMode m : kCameraModes)
     if (camera_mode_name(m) == name) return m;
   return std::nullopt;
 }
@@ -71,8 +76,9 @@ Camera CameraRig::place(const core::Vec3& target, double distance) const {
     camera.eye = target + core::Vec3(0.0, 0.0, distance);
     camera.up = core::Vec3::UnitY();
   } else {
-    const double az = core::deg_to_rad(m_def.azimuth);
-    const double el = core::deg_to_rad(m_def.elevation);
+    const bool side = m_def.mode == CameraMode::side;
+    const double az = core::deg_to_rad(side ? kSideAzimuth : m_def.azimuth);
+    const double el = side ? 0.0 : core::deg_to_rad(m_def.elevation);
     const core::Vec3 flat(std::cos(az), std::sin(az), 0.0);
     camera.eye = target + (flat * std::cos(el) + core::Vec3::UnitZ() * std::sin(el)) * distance;
     // looking a little above the subject, which then sits `tilt` below the centre

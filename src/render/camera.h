@@ -1,6 +1,6 @@
 #pragma once
-// Cameras that keep a robot in frame. A camera frames a bounding sphere; the chase and
-// top cameras follow it with critically damped smoothing (no overshoot, no jitter from
+// Cameras that keep a robot in frame. A camera frames a bounding sphere; the chase, side
+// and top cameras follow it with critically damped smoothing (no overshoot, no jitter from
 // limbs moving), the fixed camera never moves after its first frame.
 
 #include <optional>
@@ -20,7 +20,13 @@ struct Sphere {
 /// A sphere that holds every cube whole.
 Sphere bounding_sphere(const std::vector<Cube>& cubes);
 
-enum class CameraMode { chase, top, fixed };
+/// chase: from the side and above; side: level with the subject, from its right (-y), so
+/// that a robot walking along +x crosses the picture left to right; top: straight down;
+/// fixed: as chase, but it stays where the first frame put it.
+enum class CameraMode { chase, side, top, fixed };
+
+/// Every mode, in the order of the enum.
+inline constexpr CameraMode kCameraModes[] = {CameraMode::chase, CameraMode::side, CameraMode::top, CameraMode::fixed};
 
 std::string_view camera_mode_name(CameraMode mode);
 std::optional<CameraMode> camera_mode_from_name(std::string_view name);

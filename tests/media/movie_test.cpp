@@ -118,7 +118,7 @@ TEST_F(MovieTest, TheMovieRateMayDifferFromTheTrajectory) {
 TEST_F(MovieTest, EveryCameraWorks) {
   const robot::Robot robot = three_kinds();
   const sim::Trajectory trajectory = testing::synthetic_trajectory(robot, 0.4);
-  for (auto mode : {render::CameraMode::top, render::CameraMode::fixed}) {
+  for (auto mode : {render::CameraMode::side, render::CameraMode::top, render::CameraMode::fixed}) {
     MovieOptions options = small();
     options.camera = mode;
     const std::string path = dir + "/" + std::string(render::camera_mode_name(mode)) + ".mp4";
@@ -126,6 +126,45 @@ TEST_F(MovieTest, EveryCameraWorks) {
     ASSERT_TRUE(movie.ok()) << core::format_all(movie.diagnostics());
     EXPECT_NEAR(testing::probe_movie(path).frames, 12, 1);
   }
+}
+
+TEST_F(MovieTest, LabelsAreDrawnNextToTheModules) {
+  const robot::Robot robot = three_kinds();
+  const sim::Trajectory trajectory = testing::synthetic_trajectory(robot, 0.2);
+  MovieOptions plain = small();
+  plain.frames_dir = dir + "/plain";
+  plain.still_times = {0.0};
+  MovieOptions labelled = plain;
+  labelled.frames_dir = dir + "/labelled";
+  labelled.labels = {"a", "a.b", "a.b.c"};
+  const auto one = write_movie(robot, trajectory, dir + "/plain.mp4", plain);
+  const auto two = write_movie(robot, trajectory, dir + "/labelled.mp4", labelled);
+  ASSERT_TRUE(one.ok() && two.ok()) << core::format_all(two.diagnostics());
+  const auto read = [](const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    return video::decode_png(std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>()));
+  };
+  const auto a = read(one->stills.at(0).path);
+  const auto b = read(two->stills.at(0).path);
+  ASSERT_TRUE(a.ok() && b.ok());
+  // the labels change pixels around the middle of the picture, where the robot is, and
+  // leave the corners alone
+  int changed_middle = 0;
+  int changed_corner = 0;
+  for (int y = 0; y < 144; ++y)
+    for (int x = 0; x < 192; ++x) {
+      const bool differs = a->pixel(x, y)[0] != b->pixel(x, y)[0];
+      if (x > 48 && x < 144 && y > 20 && y < 124) changed_middle += differs;
+      if (x > 170 && y > 120) changed_corner += differs;
+    }
+  EXPECT_GT(changed_middle, 100);
+  EXPECT_EQ(changed_corner, 0);
+
+  labelled.labels = {"too", "few"};
+  const auto bad = write_movie(robot, trajectory, dir + "/bad.mp4", labelled);
+  ASSERT_FALSE(bad.ok());
+  EXPECT_NE(core::format_all(bad.diagnostics()).find("2 module labels for a robot of 3 modules"), std::string::npos);
+  EXPECT_FALSE(fs::exists(dir + "/bad.mp4"));
 }
 
 TEST_F(MovieTest, AnOddSizeFailsAndWritesNothing) {

@@ -53,14 +53,14 @@ TEST(Camera, BoundingSphereHoldsEveryCorner) {
 }
 
 TEST(Camera, ModeNamesRoundTrip) {
-  for (CameraMode m : {CameraMode::chase, CameraMode::top, CameraMode::fixed})
-    EXPECT_EQ(camera_mode_from_name(camera_mode_name(m)), m);
-  EXPECT_FALSE(camera_mode_from_name("side"));
+  for (CameraMode m : kCameraModes) EXPECT_EQ(camera_mode_from_name(camera_mode_name(m)), m);
+  EXPECT_EQ(camera_mode_from_name("side"), CameraMode::side);
+  EXPECT_FALSE(camera_mode_from_name("front"));
 }
 
 TEST(Camera, EveryModeFramesTheSubjectAtOnce) {
   const Sphere s{{0.4, -0.2, 0.1}, 0.3};
-  for (CameraMode m : {CameraMode::chase, CameraMode::top, CameraMode::fixed}) {
+  for (CameraMode m : kCameraModes) {
     CameraDef def;
     def.mode = m;
     const Camera c = CameraRig(def).update(s, 0.0);
@@ -114,6 +114,31 @@ TEST(Camera, ChaseIgnoresJitterOfTheSubject) {
     c = rig.update(s, 1.0 / 30);
   }
   EXPECT_LT((c.eye - first.eye).norm(), 0.004);
+}
+
+TEST(Camera, SideLooksLevelFromTheRightAndFollows) {
+  CameraDef def;
+  def.mode = CameraMode::side;
+  CameraRig rig(def);
+  const Sphere start{{0, 0, 0.05}, 0.2};
+  const Camera first = rig.update(start, 1.0 / 30);
+  const core::Vec3 view = (first.target - first.eye).normalized();
+  EXPECT_NEAR(view.z(), 0.0, 1e-12) << "horizontal";
+  EXPECT_NEAR(view.y(), 1.0, 1e-12) << "from -y toward +y";
+  EXPECT_NEAR(first.eye.z(), start.center.z(), 1e-12);
+  // the subject sits at the centre of the picture, and +x runs to the right
+  const auto centre = project(first, kWidth, kHeight, start.center);
+  EXPECT_NEAR(centre->x(), kWidth / 2.0, 1e-6);
+  EXPECT_NEAR(centre->y(), kHeight / 2.0, 1e-6);
+  EXPECT_GT(project(first, kWidth, kHeight, start.center + core::Vec3(0.1, 0, 0))->x(), kWidth / 2.0);
+  // a subject that moved 1 m along x is followed: after 3 s the eye has moved with it
+  Camera c = first;
+  Sphere moved = start;
+  moved.center.x() += 1.0;
+  for (int k = 0; k < 90; ++k) c = rig.update(moved, 1.0 / 30);
+  EXPECT_NEAR(c.eye.x() - first.eye.x(), 1.0, 0.01);
+  EXPECT_NEAR((c.target - c.eye).normalized().z(), 0.0, 1e-12);
+  EXPECT_TRUE(in_frame(c, moved));
 }
 
 TEST(Camera, FixedNeverMoves) {
