@@ -11,6 +11,7 @@ add_library(adam_app STATIC
   cmd_verify.cpp
   cmd_evolve.cpp
   cmd_render.cpp
+  cmd_race.cpp
   cmd_report.cpp
   cmd_export.cpp
   cmd_experiment.cpp

@@ -63,6 +63,8 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
   check_cmd->add_option("files", check.files, "Robot scripts (.adam; - for standard input)")
       ->required()
       ->check(path_validator());
+  check_cmd->add_flag("--modules", check.modules,
+                      "Also list every module: index, path, kind, parent and attachment (faces, orient)");
 
   FmtOptions fmt;
   auto* fmt_cmd = app.add_subcommand("fmt", "Print a robot script in canonical form");
@@ -75,6 +77,8 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
   SimulateOptions simulate;
   auto* sim_cmd = app.add_subcommand("simulate", "Simulate a robot; print the distance it travels, record a movie");
   add_simulate_options(*sim_cmd, simulate);
+  sim_cmd->add_flag("--labels", simulate.labels, "Write each module's path next to it in the movie")
+      ->needs(sim_cmd->get_option("--video"));
 
   VerifyOptions verify;
   auto* verify_cmd = app.add_subcommand(
@@ -137,6 +141,24 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
   RenderOptions render;
   auto* render_cmd = app.add_subcommand("render", "Draw a robot at rest into a PNG picture");
   add_render_options(*render_cmd, render);
+  render_cmd->add_flag("--labels", render.labels, "Write each module's path next to it");
+
+  RaceOptions race;
+  auto* race_cmd = app.add_subcommand("race", "Simulate robots under the same settings; film them side by side, ranked");
+  race_cmd->add_option("robots", race.robots, "Robot scripts (.adam), one lane each")->required()->check(path_validator());
+  race_cmd->add_option("--config", race.config, "Config file (TOML) whose [simulation] section sets the physics")
+      ->check(path_validator());
+  race_cmd->add_option("--seconds", race.seconds, "Length of the timed phase in s (overrides the config)");
+  race_cmd->add_option("--video", race.video, "The movie of the race (.mp4 H.264, or .webm)")
+      ->required()
+      ->check(path_validator());
+  race_cmd->add_option("--size", race.size, "Movie size in pixels, both even")->check(image_size_validator(true))
+      ->capture_default_str();
+  race_cmd->add_option("--fps", race.fps, "Frames per second of the recordings and the movie")
+      ->check(CLI::Range(1.0, 240.0))
+      ->capture_default_str();
+  race_cmd->add_option("--shaders", race.shaders, "Load the shaders from this directory instead of the built-in ones")
+      ->check(path_validator());
 
   ReportOptions report;
   auto* report_cmd = app.add_subcommand("report", "Write the HTML report of a run into RUN_DIR/report/");
@@ -176,6 +198,7 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
   if (exp_cmd->parsed()) return run_experiment(experiment, out, err);
   if (summary_cmd->parsed()) return run_summary(summary, out, err);
   if (render_cmd->parsed()) return run_render(render, out, err);
+  if (race_cmd->parsed()) return run_race(race, out, err);
   if (report_cmd->parsed()) return run_report(report, out, err);
   if (export_cmd->parsed()) return run_export(export_options, out, err);
   return kExitUsage;

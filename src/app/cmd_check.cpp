@@ -1,9 +1,13 @@
+#include <algorithm>
 #include <ostream>
+#include <string>
+#include <vector>
 
 #include "app/commands.h"
 #include "core/files.h"
 #include "core/limits.h"
 #include "core/numbers.h"
+#include "robot/module.h"
 #include "robot/stats.h"
 #include "script/script.h"
 
@@ -23,6 +27,35 @@ void print_summary(const std::string& file, const script::Loaded& loaded, std::o
       << "  mass     " << m(stats.mass) << " kg\n"
       << "  size     " << m(size.x()) << " x " << m(size.y()) << " x " << m(size.z()) << " m\n";
 }
+
+// one row per module: index, path, kind, parent path and how it is attached, in columns
+// as wide as their widest cell
+void print_modules(const script::Loaded& loaded, std::ostream& out) {
+  const auto& modules = loaded.robot.modules;
+  std::vector<std::vector<std::string>> rows = {{"index", "path", "kind", "parent", "attach"}};
+  for (std::size_t i = 0; i < modules.size(); ++i) {
+    const robot::Module& m = modules[i];
+    const bool root = m.parent < 0;
+    const std::string parent = root ? "-" : loaded.paths.at(static_cast<std::size_t>(m.parent));
+    const std::string attach = root ? "-"
+                                    : "P" + std::to_string(m.parent_face) + " -> P" + std::to_string(m.child_face) +
+                                          " orient " + std::to_string(m.orient);
+    rows.push_back({std::to_string(i), loaded.paths.at(i), std::string(robot::kind_name(m.kind)), parent, attach});
+  }
+  std::vector<std::size_t> widths(rows.front().size(), 0);
+  for (const auto& row : rows)
+    for (std::size_t c = 0; c < row.size(); ++c) widths[c] = std::max(widths[c], row[c].size());
+  for (const auto& row : rows) {
+    std::string line = "   ";
+    for (std::size_t c = 0; c < row.size(); ++c) {
+      // the index right-aligned, the rest left-aligned; no padding after the last column
+      const std::string pad(widths[c] - row[c].size(), ' ');
+      line += "  " + (c == 0 ? pad + row[c] : row[c] + (c + 1 < row.size() ? pad : ""));
+    }
+    out << line << "\n";
+  }
+}
+
 }  // namespace
 
 int run_check(const CheckOptions& options, std::ostream& out, std::ostream& err) {
@@ -41,6 +74,7 @@ int run_check(const CheckOptions& options, std::ostream& out, std::ostream& err)
       continue;
     }
     print_summary(core::display_name(file), *loaded, out);
+    if (options.modules) print_modules(*loaded, out);
   }
   return code;
 }

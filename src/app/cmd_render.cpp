@@ -43,7 +43,13 @@ int run_render(const RenderOptions& options, std::ostream& out, std::ostream& er
     err << core::format_all(shaders.diagnostics());
     return kExitInvalid;
   }
-  const auto png = (*media)->picture_png(loaded->robot, {size->width, size->height, mode.value_or(render::CameraMode::chase), &shaders.value()});
+  PictureRequest request;
+  request.width = size->width;
+  request.height = size->height;
+  request.camera = mode.value_or(render::CameraMode::chase);
+  request.shaders = &shaders.value();
+  if (options.labels) request.labels = loaded->paths;
+  const auto png = (*media)->picture_png(loaded->robot, request);
   if (!png) {
     err << core::format_all(png.diagnostics());
     return kExitInvalid;
@@ -53,7 +59,7 @@ int run_render(const RenderOptions& options, std::ostream& out, std::ostream& er
     return kExitInvalid;
   }
   out << options.png << ": " << format_image_size(*size) << " picture of robot '" << loaded->robot.name << "' ("
-      << options.camera << " camera)\n";
+      << options.camera << " camera" << (options.labels ? ", labelled" : "") << ")\n";
   return kExitOk;
 }
 

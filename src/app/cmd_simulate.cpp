@@ -72,7 +72,7 @@ int run_simulate(const SimulateOptions& options, std::ostream& out, std::ostream
     if (!loaded_shaders) return fail(err, loaded_shaders.diagnostics());
     shaders = std::move(loaded_shaders).value();
     movie = {size->width, size->height, options.fps, camera.value_or(render::CameraMode::chase), options.frames, {},
-             &shaders};
+             &shaders, options.labels ? loaded->paths : std::vector<std::string>{}};
   }
 
   InterruptGuard interrupt;

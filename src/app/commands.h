@@ -17,6 +17,7 @@ enum ExitCode { kExitOk = 0, kExitInvalid = 1, kExitUsage = 2 };
 
 struct CheckOptions {
   std::vector<std::string> files;
+  bool modules = false;  ///< also list every module: index, path, kind, parent, attachment
 };
 int run_check(const CheckOptions& options, std::ostream& out, std::ostream& err);
 
@@ -36,10 +37,11 @@ struct SimulateOptions {
   double fps = 30.0;              ///< frames per second of recordings and movies
   std::string video;              ///< movie output (.mp4, or .webm); empty = none
   std::string size = "640x480";   ///< movie size, WxH, both even
-  std::string camera = "chase";   ///< chase, top or fixed
+  std::string camera = "chase";   ///< chase, side, top or fixed
   std::string frames;             ///< folder for PNG stills of the movie; empty = none
   double frame_every = 1.0;       ///< s between stills
   std::string shaders;            ///< shader directory; empty: the built-in shaders
+  bool labels = false;            ///< write each module's path next to it in the movie
 };
 int run_simulate(const SimulateOptions& options, std::ostream& out, std::ostream& err);
 
@@ -92,10 +94,23 @@ struct RenderOptions {
   std::string file;
   std::string png;               ///< output picture
   std::string size = "640x480";  ///< WxH
-  std::string camera = "chase";  ///< chase, top or fixed
+  std::string camera = "chase";  ///< chase, side, top or fixed
   std::string shaders;           ///< shader directory; empty: the built-in shaders
+  bool labels = false;           ///< write each module's path next to it
 };
 int run_render(const RenderOptions& options, std::ostream& out, std::ostream& err);
+
+struct RaceOptions {
+  std::vector<std::string> robots;  ///< robot scripts, one lane each
+  std::string config;               ///< TOML file with a [simulation] section; empty = defaults
+  std::optional<double> seconds;    ///< overrides simulation.seconds
+  std::string video;                ///< the movie (.mp4, or .webm)
+  std::string size = "640x480";     ///< movie size, WxH, both even
+  double fps = 30.0;                ///< frames per second of the recordings and the movie
+  std::string shaders;              ///< shader directory; empty: the built-in shaders
+};
+/// Simulates each robot under the same settings and films them side by side, ranked.
+int run_race(const RaceOptions& options, std::ostream& out, std::ostream& err);
 
 struct ReportOptions {
   std::string run_dir;  ///< a run folder of `adam evolve`

@@ -21,7 +21,7 @@ core::Result<std::string> picture_png(const robot::Robot& robot, const PictureRe
   if (!renderer) return renderer.diagnostics();
   render::CameraDef camera;
   camera.mode = request.camera;
-  const auto image = media::render_still(renderer.value(), robot, camera);
+  const auto image = media::render_still(renderer.value(), robot, camera, {}, request.labels);
   if (!image) return image.diagnostics();
   return video::encode_png(*image);
 }
@@ -33,6 +33,8 @@ MediaPlugin make_table() {
   t.load_shaders = &media::load_shaders;
   t.stills_every = &media::stills_every;
   t.write_movie = &media::write_movie;
+  t.write_views = &media::write_views;
+  t.write_race = &media::write_race;
   t.picture_png = &picture_png;
   t.make_report = &report::make_report;
   t.make_summary = &report::make_summary;

@@ -11,6 +11,8 @@
 #include "core/interrupt.h"
 #include "core/result.h"
 #include "media/movie.h"
+#include "media/race.h"
+#include "media/views.h"
 #include "render/camera.h"
 #include "render/shaders.h"
 #include "report/builder.h"
@@ -29,6 +31,7 @@ struct PictureRequest {
   int height = 480;  ///< px
   render::CameraMode camera = render::CameraMode::chase;
   const render::ShaderSources* shaders = nullptr;  ///< nullptr: the built-in shaders
+  std::vector<std::string> labels;                 ///< a text per module drawn next to it; empty: none
 };
 
 struct MediaPlugin {
@@ -44,6 +47,13 @@ struct MediaPlugin {
   /// media::write_movie
   core::Result<media::Movie> (*write_movie)(const robot::Robot& robot, const sim::Trajectory& trajectory,
                                             const std::string& path, const media::MovieOptions& options) = nullptr;
+  /// media::write_views
+  core::Result<media::Views> (*write_views)(const robot::Robot& robot, const sim::Trajectory& trajectory,
+                                            const std::vector<media::View>& views, const std::string& composite,
+                                            const media::MovieOptions& options) = nullptr;
+  /// media::write_race
+  core::Result<media::Movie> (*write_race)(const std::vector<media::RaceEntry>& entries, const std::string& path,
+                                           const media::MovieOptions& options) = nullptr;
   /// The PNG bytes of `robot` at rest.
   core::Result<std::string> (*picture_png)(const robot::Robot& robot, const PictureRequest& request) = nullptr;
   /// report::make_report

@@ -8,5 +8,6 @@ add_library(adam_media STATIC
   race.cpp
   detail/frames.cpp
   detail/stills.cpp
+  detail/movie_run.cpp
   shader_files.cpp)
 target_link_libraries(adam_media PUBLIC adam_sim adam_render adam_video)

@@ -5,7 +5,7 @@
 #include "core/interrupt.h"
 #include "core/numbers.h"
 #include "media/detail/frames.h"
-#include "media/detail/stills.h"
+#include "media/detail/movie_run.h"
 #include "video/caption.h"
 
 namespace adam::media {
@@ -55,14 +55,8 @@ core::Result<Movie> write_movie(const robot::Robot& robot, const sim::Trajectory
   // 1. everything that can be checked before any work
   if (auto ok = detail::check_trajectory(robot, trajectory, path); !ok) return ok.diagnostics();
   if (auto ok = detail::check_labels(robot, options.labels, path); !ok) return ok.diagnostics();
-  const video::VideoDef video_def = detail::video_def(options, options.width, options.height);
-  if (auto ok = video::check_video_def(video_def, path); !ok) return ok.diagnostics();
-  auto renderer = detail::open_renderer(options);
-  if (!renderer) return renderer.diagnostics();
-  detail::StillWriter stills(options);
-  if (auto ok = stills.open(); !ok) return ok.diagnostics();
-  auto file = detail::MovieFile::open(path, video_def);
-  if (!file) return file.diagnostics();
+  auto run = detail::MovieRun::open(path, options);
+  if (!run) return run.diagnostics();
 
   // 2. the frames, each also offered as a still
   const double start = trajectory.frames.front().time;
@@ -75,20 +69,16 @@ core::Result<Movie> write_movie(const robot::Robot& robot, const sim::Trajectory
     const double t = start + k / options.fps;
     auto moment = scenes.at(t);
     moment.scene.camera = camera.next(render::bounding_sphere(moment.scene.cubes));
-    auto image = renderer->render(moment.scene);
+    auto image = (*run)->renderer().render(moment.scene);
     if (!image) return image.diagnostics();
     video::draw_labels(*image, detail::module_labels(moment.scene.camera, options.width, options.height, moment.frame,
                                                      trajectory.edge, options.labels));
     video::draw_caption(*image, movie_caption(t, trajectory.settle, moment.distance));
-    if (auto ok = stills.offer(*image, t - start, t); !ok) return ok.diagnostics();
-    if (auto written = file->write(std::move(image).value()); !written) return written.diagnostics();
+    if (auto ok = (*run)->add(std::move(image).value(), t - start, t); !ok) return ok.diagnostics();
   }
 
   // 3. the movie under its final name
-  auto movie = file->finish();
-  if (!movie) return movie.diagnostics();
-  movie->stills = stills.keep();
-  return movie;
+  return (*run)->finish();
 }
 
 }  // namespace adam::media

@@ -8,7 +8,7 @@
 #include "core/interrupt.h"
 #include "core/numbers.h"
 #include "media/detail/frames.h"
-#include "media/detail/stills.h"
+#include "media/detail/movie_run.h"
 #include "video/caption.h"
 
 namespace adam::media {
@@ -90,14 +90,8 @@ core::Result<Movie> write_race(const std::vector<RaceEntry>& entries, const std:
     if (auto ok = detail::check_trajectory(e.robot, e.trajectory, path); !ok) return ok.diagnostics();
     duration = std::max(duration, detail::duration_of(e.trajectory));
   }
-  const video::VideoDef def = detail::video_def(options, options.width, options.height);
-  if (auto ok = video::check_video_def(def, path); !ok) return ok.diagnostics();
-  auto renderer = detail::open_renderer(options);
-  if (!renderer) return renderer.diagnostics();
-  detail::StillWriter stills(options);
-  if (auto ok = stills.open(); !ok) return ok.diagnostics();
-  auto file = detail::MovieFile::open(path, def);
-  if (!file) return file.diagnostics();
+  auto run = detail::MovieRun::open(path, options);
+  if (!run) return run.diagnostics();
 
   // 2. every robot at every moment, in its lane; the camera frames them all
   const std::vector<double> lanes = race_lanes(entries);
@@ -124,7 +118,7 @@ core::Result<Movie> write_race(const std::vector<RaceEntry>& entries, const std:
       tops.push_back({moment.frame.com.x(), moment.frame.com.y(), top + entries[i].trajectory.edge});
     }
     scene.camera = camera.next(render::bounding_sphere(scene.cubes));
-    auto image = renderer->render(scene);
+    auto image = (*run)->renderer().render(scene);
     if (!image) return image.diagnostics();
     const std::vector<int> ranks = race_ranks(distances);
     std::vector<video::Label> labels;
@@ -135,15 +129,11 @@ core::Result<Movie> write_race(const std::vector<RaceEntry>& entries, const std:
                               core::format_fixed(distances[i], 2) + " m"});
     video::draw_labels(*image, labels);
     video::draw_caption(*image, race_caption(t, settle));
-    if (auto ok = stills.offer(*image, t - start, t); !ok) return ok.diagnostics();
-    if (auto written = file->write(std::move(image).value()); !written) return written.diagnostics();
+    if (auto ok = (*run)->add(std::move(image).value(), t - start, t); !ok) return ok.diagnostics();
   }
 
   // 3. the movie under its final name
-  auto movie = file->finish();
-  if (!movie) return movie.diagnostics();
-  movie->stills = stills.keep();
-  return movie;
+  return (*run)->finish();
 }
 
 }  // namespace adam::media

@@ -5,7 +5,7 @@
 
 #include "core/interrupt.h"
 #include "media/detail/frames.h"
-#include "media/detail/stills.h"
+#include "media/detail/movie_run.h"
 #include "video/caption.h"
 #include "video/tile.h"
 
@@ -42,13 +42,11 @@ core::Result<Views> write_views(const robot::Robot& robot, const sim::Trajectory
   if (auto ok = check_views(views, composite); !ok) return ok.diagnostics();
   if (auto ok = detail::check_trajectory(robot, trajectory, composite); !ok) return ok.diagnostics();
   if (auto ok = detail::check_labels(robot, options.labels, composite); !ok) return ok.diagnostics();
+  // the composite, with its renderer and stills, then the views; a failure destroys
+  // those opened already
+  auto tiled = detail::MovieRun::open(composite, options);
+  if (!tiled) return tiled.diagnostics();
   const video::VideoDef def = detail::video_def(options, options.width, options.height);
-  if (auto ok = video::check_video_def(def, composite); !ok) return ok.diagnostics();
-  auto renderer = detail::open_renderer(options);
-  if (!renderer) return renderer.diagnostics();
-  detail::StillWriter stills(options);
-  if (auto ok = stills.open(); !ok) return ok.diagnostics();
-  // all files open before the first frame; any failure destroys those opened already
   std::vector<detail::MovieFile> files;
   std::vector<detail::ViewCamera> cameras;
   const double aspect = static_cast<double>(options.width) / options.height;
@@ -59,8 +57,6 @@ core::Result<Views> write_views(const robot::Robot& robot, const sim::Trajectory
     files.push_back(std::move(file).value());
     cameras.emplace_back(v.camera, aspect, options.fps, everywhere);
   }
-  auto tiled = detail::MovieFile::open(composite, def);
-  if (!tiled) return tiled.diagnostics();
 
   // 2. each moment drawn once per view; the cells are the views before their captions
   const double start = trajectory.frames.front().time;
@@ -77,7 +73,7 @@ core::Result<Views> write_views(const robot::Robot& robot, const sim::Trajectory
     std::vector<core::Image> cells;
     for (std::size_t v = 0; v < views.size(); ++v) {
       moment.scene.camera = cameras[v].next(subject);
-      auto image = renderer->render(moment.scene);
+      auto image = (*tiled)->renderer().render(moment.scene);
       if (!image) return image.diagnostics();
       const auto labels = detail::module_labels(moment.scene.camera, options.width, options.height, moment.frame,
                                                 trajectory.edge, options.labels);
@@ -92,8 +88,7 @@ core::Result<Views> write_views(const robot::Robot& robot, const sim::Trajectory
     cells.resize(3);  // black where there are fewer views
     cells.push_back(caption_cell(cell_w, cell_h, caption, robot.name));
     core::Image frame = video::tile({&cells[0], &cells[1], &cells[2], &cells[3]}, 2, 2, options.width, options.height);
-    if (auto ok = stills.offer(frame, t - start, t); !ok) return ok.diagnostics();
-    if (auto written = tiled->write(std::move(frame)); !written) return written.diagnostics();
+    if (auto ok = (*tiled)->add(std::move(frame), t - start, t); !ok) return ok.diagnostics();
   }
 
   // 3. the movies under their final names; if one cannot be had, none is kept
@@ -108,10 +103,9 @@ core::Result<Views> write_views(const robot::Robot& robot, const sim::Trajectory
     if (!movie) return undo(movie.diagnostics());
     out.movies.push_back(std::move(movie).value());
   }
-  auto movie = tiled->finish();
+  auto movie = (*tiled)->finish();
   if (!movie) return undo(movie.diagnostics());
   out.composite = std::move(movie).value();
-  out.composite.stills = stills.keep();
   return out;
 }
 

@@ -42,6 +42,20 @@ TEST_F(Cli, CheckPrintsASummary) {
                           "  size     0.240 x 0.060 x 0.060 m\n");
 }
 
+TEST_F(Cli, CheckListsTheModules) {
+  const auto path = write("r.adam",
+                          "robot worm body { module a powered { P5 -> P0 : module b rigid { P7 -> P2 orient 3 : "
+                          "module c elastic } } }");
+  const CliRun r = cli({"check", "--modules", path});
+  EXPECT_EQ(r.code, 0) << r.err;
+  const auto table = r.out.substr(r.out.find("  size "));
+  EXPECT_EQ(table, "  size     0.240 x 0.120 x 0.120 m\n"
+                   "     index  path  kind     parent  attach\n"
+                   "         0  a     powered  -       -\n"
+                   "         1  b     rigid    a       P5 -> P0 orient 0\n"
+                   "         2  c     elastic  b       P7 -> P2 orient 3\n");
+}
+
 TEST_F(Cli, CheckReportsErrorsWithPositionAndExitsOne) {
   const auto good = write("good.adam", "robot a body { module a rigid }");
   const auto bad = write("bad.adam", "robot b\nbody { module a rigid angle 100 }\n");

@@ -73,7 +73,7 @@ TEST_F(RenderCommand, WritesAPngOfTheRobot) {
 }
 
 TEST_F(RenderCommand, EveryCameraAndTheShaderDirectoryWork) {
-  for (const char* camera : {"chase", "top", "fixed"}) {
+  for (const char* camera : {"chase", "side", "top", "fixed"}) {
     const std::string png = dir + "/" + camera + ".png";
     const testing::CliRun r = adam({"render", kQuadruped, "--png", png, "--size", "160x120", "--camera", camera});
     EXPECT_EQ(r.code, 0) << camera << ": " << r.err;
@@ -83,6 +83,34 @@ TEST_F(RenderCommand, EveryCameraAndTheShaderDirectoryWork) {
   ASSERT_EQ(adam({"render", kQuadruped, "--png", from_files, "--size", "160x120", "--shaders", shader_dir()}).code, 0);
   ASSERT_EQ(adam({"render", kQuadruped, "--png", builtin, "--size", "160x120"}).code, 0);
   EXPECT_EQ(read_file(from_files), read_file(builtin)) << "the same shaders give the same picture";
+}
+
+TEST_F(RenderCommand, LabelsNameTheModulesNearThem) {
+  const std::string plain = dir + "/plain.png";
+  const std::string labelled = dir + "/labelled.png";
+  ASSERT_EQ(adam({"render", kQuadruped, "--png", plain, "--size", "640x480"}).code, 0);
+  const testing::CliRun r = adam({"render", kQuadruped, "--png", labelled, "--size", "640x480", "--labels"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(r.out, labelled + ": 640x480 picture of robot 'quadruped' (chase camera, labelled)\n");
+  const auto a = video::decode_png(read_file(plain));
+  const auto b = video::decode_png(read_file(labelled));
+  ASSERT_TRUE(a.ok() && b.ok());
+  // the labels darken boxes and write white text over the robot in the middle of the
+  // picture; the sky in the corners stays as it was
+  int changed = 0;
+  int white = 0;
+  for (int y = 0; y < 480; ++y)
+    for (int x = 0; x < 640; ++x) {
+      const std::uint8_t* p = a->pixel(x, y);
+      const std::uint8_t* q = b->pixel(x, y);
+      if (p[0] != q[0] || p[1] != q[1] || p[2] != q[2]) {
+        ++changed;
+        EXPECT_TRUE(x > 80 && x < 560 && y > 40 && y < 440) << x << "," << y;
+        white += q[0] > 230 && q[1] > 230 && q[2] > 230;
+      }
+    }
+  EXPECT_GT(changed, 11 * 300) << "eleven labels";
+  EXPECT_GT(white, 11 * 40);
 }
 
 TEST_F(RenderCommand, AnUnwritableOutputIsInvalidAndLeavesNothing) {
@@ -143,9 +171,9 @@ TEST_F(RenderCommand, BadUsageExitsTwo) {
   EXPECT_EQ(size.code, 2);
   EXPECT_NE(size.err.find("size '640by480': expected WxH, two whole numbers such as 640x480"), std::string::npos)
       << size.err;
-  const testing::CliRun camera = adam({"render", kQuadruped, "--png", dir + "/q.png", "--camera", "side"});
+  const testing::CliRun camera = adam({"render", kQuadruped, "--png", dir + "/q.png", "--camera", "front"});
   EXPECT_EQ(camera.code, 2);
-  EXPECT_NE(camera.err.find("expected chase, top or fixed"), std::string::npos) << camera.err;
+  EXPECT_NE(camera.err.find("got 'front'"), std::string::npos) << camera.err;
   EXPECT_EQ(entries(), 0);
   const testing::CliRun help = adam({"render", "--help"});
   EXPECT_EQ(help.code, 0);
