@@ -12,6 +12,7 @@ add_library(adam_app STATIC
   cmd_evolve.cpp
   cmd_render.cpp
   cmd_race.cpp
+  cmd_inspect.cpp
   cmd_report.cpp
   cmd_export.cpp
   cmd_experiment.cpp

@@ -160,6 +160,19 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
   race_cmd->add_option("--shaders", race.shaders, "Load the shaders from this directory instead of the built-in ones")
       ->check(path_validator());
 
+  InspectOptions inspect;
+  auto* inspect_cmd = app.add_subcommand(
+      "inspect", "Write the dossier of a robot: movies from three cameras, a 3D replay, footfalls, joints, numbers");
+  inspect_cmd->add_option("target", inspect.target, "A robot script (.adam), or a run folder of 'adam evolve'")
+      ->required()
+      ->check(path_validator());
+  inspect_cmd->add_option("--config", inspect.config, "Config file (TOML) whose [simulation] section sets the physics (scripts only)")
+      ->check(path_validator());
+  inspect_cmd->add_option("--out", inspect.out, "The dossier's folder (default out/<script>-dossier, or RUN/dossiers/<id>)")
+      ->check(path_validator());
+  auto* inspect_id = inspect_cmd->add_option("--id", inspect.id, "The robot of the run folder with this id");
+  inspect_cmd->add_flag("--best", inspect.best, "The best robot of the run folder (the default)")->excludes(inspect_id);
+
   ReportOptions report;
   auto* report_cmd = app.add_subcommand("report", "Write the HTML report of a run into RUN_DIR/report/");
   report_cmd->add_option("run_dir", report.run_dir, "Run folder of 'adam evolve'")->required()->check(path_validator());
@@ -199,6 +212,7 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
   if (summary_cmd->parsed()) return run_summary(summary, out, err);
   if (render_cmd->parsed()) return run_render(render, out, err);
   if (race_cmd->parsed()) return run_race(race, out, err);
+  if (inspect_cmd->parsed()) return run_inspect(inspect, out, err);
   if (report_cmd->parsed()) return run_report(report, out, err);
   if (export_cmd->parsed()) return run_export(export_options, out, err);
   return kExitUsage;

@@ -2,6 +2,7 @@
 // The `adam` subcommands. Each returns the process exit code: 0 ok, 1 invalid input
 // (bad file, bad robot, failed run), 2 bad usage (handled by the CLI layer).
 
+#include <cstdint>
 #include <functional>
 #include <iosfwd>
 #include <optional>
@@ -96,6 +97,15 @@ struct RenderOptions {
   bool labels = false;           ///< write each module's path next to it
 };
 int run_render(const RenderOptions& options, std::ostream& out, std::ostream& err);
+
+struct InspectOptions {
+  std::string target;                ///< a robot script, or a run folder
+  std::string config;                ///< TOML file with a [simulation] section (scripts only); empty = defaults
+  std::string out;                   ///< the dossier's folder; empty: out/<script>-dossier or RUN/dossiers/<id>
+  std::optional<std::uint64_t> id;   ///< the robot of a run folder; empty: its best
+  bool best = false;                 ///< the best of a run folder (the default, said aloud)
+};
+int run_inspect(const InspectOptions& options, std::ostream& out, std::ostream& err);
 
 struct RaceOptions {
   std::vector<std::string> robots;  ///< robot scripts, one lane each

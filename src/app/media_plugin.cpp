@@ -6,6 +6,7 @@
 #include "core/version.h"
 #include "media/shader_files.h"
 #include "media/still.h"
+#include "report/dossier_subject.h"
 #include "render/renderer.h"
 #include "video/png.h"
 
@@ -37,6 +38,8 @@ MediaPlugin make_table() {
   t.write_race = &media::write_race;
   t.picture_png = &picture_png;
   t.make_report = &report::make_report;
+  t.make_dossier = &report::make_dossier;
+  t.make_run_dossier = &report::make_run_dossier;
   t.make_summary = &report::make_summary;
   return t;
 }

@@ -5,6 +5,8 @@
 // opens it only when a command draws, films or writes a report (app/plugins.h).
 
 #include <cstddef>
+#include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -16,6 +18,7 @@
 #include "render/camera.h"
 #include "render/shaders.h"
 #include "report/builder.h"
+#include "report/dossier.h"
 #include "report/summary_builder.h"
 #include "robot/robot.h"
 #include "sim/trajectory.h"
@@ -58,6 +61,11 @@ struct MediaPlugin {
   core::Result<std::string> (*picture_png)(const robot::Robot& robot, const PictureRequest& request) = nullptr;
   /// report::make_report
   core::Result<report::MadeReport> (*make_report)(const std::string& run_dir) = nullptr;
+  /// report::make_dossier
+  core::Result<report::MadeDossier> (*make_dossier)(const report::DossierRobot& robot, const std::string& dir) = nullptr;
+  /// report::make_run_dossier
+  core::Result<report::MadeDossier> (*make_run_dossier)(const std::string& run_dir, std::optional<std::uint64_t> id,
+                                                        const std::string& dir) = nullptr;
   /// report::make_summary
   core::Result<report::MadeSummary> (*make_summary)(const runs::SummaryRuns& runs, const std::string& dir) = nullptr;
 };

@@ -13,6 +13,9 @@ add_library(adam_report STATIC
   page.cpp
   detail/page_data.cpp
   templates.cpp
+  dossier.cpp
+  dossier_page.cpp
+  dossier_subject.cpp
   stage.cpp
   builder.cpp
   box_plot.cpp
@@ -26,6 +29,7 @@ target_link_libraries(adam_report PUBLIC adam_runs adam_media adam_stats)
 adam_embed_text(adam_report ${CMAKE_CURRENT_BINARY_DIR}/templates_embedded.cpp report/templates.h
   adam::report::embedded_templates
   ${PROJECT_SOURCE_DIR}/templates/report.html ${PROJECT_SOURCE_DIR}/templates/summary.html
+  ${PROJECT_SOURCE_DIR}/templates/dossier.html
   ${PROJECT_SOURCE_DIR}/templates/style.css ${PROJECT_SOURCE_DIR}/templates/replay.html
   ${PROJECT_SOURCE_DIR}/templates/replay.js)
 
