@@ -59,7 +59,7 @@ adam_test(media_tests media/scene_test.cpp media/movie_test.cpp)
 
 set(ADAM_TEST_LIBS adam_runs)
 adam_test(runs_tests runs/config_test.cpp runs/saved_robots_test.cpp runs/experiment_test.cpp
-  runs/summary_runs_test.cpp runs/sim_evaluator_test.cpp)
+  runs/summary_runs_test.cpp runs/sim_evaluator_test.cpp runs/trajectory_csv_test.cpp)
 
 # the app tests read pictures back with video/png.h; their in-process commands open the
 # plugins beside the test executable
@@ -72,7 +72,7 @@ add_dependencies(app_tests adam adam_with_faults adam_test_plugins)
 
 set(ADAM_TEST_LIBS adam_sim adam_script)
 adam_test(sim_tests sim/physics_test.cpp sim/episode_test.cpp sim/controller_test.cpp sim/settings_test.cpp
-  sim/ode_messages_test.cpp sim/condition_test.cpp sim/verify_test.cpp)
+  sim/ode_messages_test.cpp sim/condition_test.cpp sim/verify_test.cpp sim/gait_test.cpp sim/recorder_test.cpp)
 target_link_libraries(sim_tests PRIVATE PkgConfig::ODE)
 
 # benchmarks: built with the tests, run by `make bench`, never by ctest; sanitizers

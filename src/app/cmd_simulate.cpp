@@ -1,3 +1,4 @@
+#include <cmath>
 #include <ostream>
 
 #include "app/commands.h"
@@ -79,7 +80,8 @@ int run_simulate(const SimulateOptions& options, std::ostream& out, std::ostream
   const sim::Recording recording{options.fps};
   sim::Trajectory trajectory;
   const bool record = !options.trajectory.empty() || !options.video.empty();
-  const auto result = sim::simulate(loaded->robot, settings, record ? &recording : nullptr, &trajectory);
+  const auto result =
+      sim::simulate(loaded->robot, settings, record ? &recording : nullptr, &trajectory, &loaded->paths);
   if (options.json) out << runs::episode_json(loaded->robot.name, result, settings) << "\n";
   else print_summary(loaded->robot.name, result, out);
 
@@ -89,6 +91,16 @@ int run_simulate(const SimulateOptions& options, std::ostream& out, std::ostream
   };
   if (InterruptGuard::interrupted()) return stopped();
   if (!options.trajectory.empty()) {
+    // frames fall every n physics steps, so the rate asked for may not be the one kept
+    if (std::fabs(trajectory.fps - options.fps) > 1e-9 * options.fps) {
+      const long n = sim::frame_stride(options.fps, settings.dt);
+      err << core::Diagnostic{core::Severity::note, options.trajectory, 0, 0,
+                              "frames every " + std::to_string(n) + " physics step" + (n == 1 ? "" : "s") + " of " +
+                                  core::format_double(settings.dt) + " s: " + core::format_fixed(trajectory.fps, 3) +
+                                  " fps, not the " + core::format_double(options.fps) + " fps asked for"}
+                 .format()
+          << "\n";
+    }
     const auto written = core::write_file_atomic(options.trajectory, runs::trajectory_csv(trajectory));
     if (!written) return fail(err, written.diagnostics());
   }

@@ -48,7 +48,7 @@ int run_verify(const VerifyOptions& options, std::ostream& out, std::ostream& er
   if (!text) return fail(err, text.diagnostics());
   const auto loaded = script::load(*text, core::display_name(options.robot), {settings.cube_size, settings.cube_mass});
   if (!loaded) return fail(err, loaded.diagnostics());
-  const sim::Verification v = sim::verify(loaded->robot, settings);
+  const sim::Verification v = sim::verify(loaded->robot, settings, &loaded->paths);
   if (options.json) out << runs::verification_json(loaded->robot.name, v) << "\n";
   else print_verification(loaded->robot.name, v, settings.seconds, out);
   return kExitOk;

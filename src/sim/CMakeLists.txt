@@ -8,6 +8,7 @@ add_library(adam_sim STATIC
   controller.cpp
   rigid_bodies.cpp
   episode.cpp
+  gait.cpp
   verify.cpp
   detail/body_plan.cpp
   detail/ode_setup.cpp

@@ -43,4 +43,11 @@ MotorCommand elastic_motor(double rest, double angle, double rate, const Setting
   return {-s.elastic_stiffness / s.elastic_damping * (angle - rest), s.elastic_damping, 1e9, 0.0};
 }
 
+bool motor_on(const MotorCommand& c) { return c.gain > 0 && c.max_torque > 0; }
+
+double applied_torque(const MotorCommand& c, double rate_after) {
+  const double motor = motor_on(c) ? std::clamp(c.gain * (c.velocity - rate_after), -c.max_torque, c.max_torque) : 0.0;
+  return motor + c.torque;
+}
+
 }  // namespace adam::sim

@@ -59,4 +59,11 @@ struct MotorCommand {
 MotorCommand powered_motor(double target, double angle, double rate, const Settings& s);
 MotorCommand elastic_motor(double rest, double angle, double rate, const Settings& s);
 
+/// Whether the command uses the motor row at all (a gain and a force limit).
+bool motor_on(const MotorCommand& c);
+
+/// N·m, the torque the command applies in a step that ended at `rate_after` (omega'):
+/// clamp(g (v - omega'), -F, F) when the motor is on, plus the explicit part.
+double applied_torque(const MotorCommand& c, double rate_after);
+
 }  // namespace adam::sim

@@ -1,5 +1,6 @@
 #include "sim/episode.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/numbers.h"
@@ -21,7 +22,7 @@ struct Check {
 };
 
 // the first sign that the simulation has gone wrong, if any
-Check check_sane(const detail::World& w) {
+Check check_sane(const detail::World& w, const std::vector<std::string>& modules) {
   for (int i = 0; i < w.nbody(); ++i) {
     const dReal* p = dBodyGetPosition(w.body(i));
     const dReal* v = dBodyGetLinearVel(w.body(i));
@@ -39,7 +40,7 @@ Check check_sane(const detail::World& w) {
     const double deg = core::rad_to_deg(std::fabs(w.hinge_angle(static_cast<int>(j))));
     if (deg > robot::kMaxAngle + kStopSlack) {
       const int m = w.hinges()[j].module;
-      return {Stop::past_stops, "the hinge of module " + robot::default_name(m) + " went to " +
+      return {Stop::past_stops, "the hinge of module " + modules[static_cast<std::size_t>(m)] + " went to " +
                                     core::format_fixed(deg, 1) + " degrees, past its 90 degree stop"};
     }
   }
@@ -63,8 +64,29 @@ double stop_excess(const detail::World& w) {
   return out;
 }
 
-void record_frame(const detail::World& w, double t, Trajectory& out) {
-  out.frames.push_back({t, w.cube_poses(), w.com()});
+// the given paths when there is one per module, else m0, m1, ...
+std::vector<std::string> module_names(const robot::Robot& robot, const std::vector<std::string>* names) {
+  if (names && names->size() == robot.modules.size()) return *names;
+  std::vector<std::string> out;
+  for (std::size_t m = 0; m < robot.modules.size(); ++m) out.push_back(robot::default_name(static_cast<int>(m)));
+  return out;
+}
+
+void record_frame(const detail::World& w, double t, double edge, Trajectory& out) {
+  TrajectoryFrame f;
+  f.time = t;
+  f.cubes = w.cube_poses();
+  f.com = w.com();
+  for (std::size_t j = 0; j < w.hinges().size(); ++j) {
+    const detail::Hinge& h = w.hinges()[j];
+    f.hinges.push_back({core::rad_to_deg(w.hinge_angle(static_cast<int>(j))), core::rad_to_deg(h.target),
+                        core::rad_to_deg(w.hinge_rate(static_cast<int>(j))), h.torque, h.positive_work});
+  }
+  // no step has run at the first frame: nothing has pushed yet
+  if (t > 0) f.ground_contacts = w.ground_contacts();
+  for (const auto& cube : f.cubes)
+    for (const auto& p : robot::cube_corners(cube, edge)) f.penetration = std::max(f.penetration, -p.z());
+  out.frames.push_back(std::move(f));
 }
 
 }  // namespace
@@ -80,13 +102,17 @@ const char* stop_name(Stop stop) {
   return "completed";
 }
 
+long frame_stride(double fps, double dt) { return std::max(1L, std::lround(1.0 / (fps * dt))); }
+
+double recorded_fps(double fps, double dt) { return 1.0 / (static_cast<double>(frame_stride(fps, dt)) * dt); }
+
 EpisodeResult simulate(const robot::Robot& robot, const Settings& settings, const Recording* record,
-                       Trajectory* trajectory) {
-  return simulate(robot, settings, Condition{}, record, trajectory);
+                       Trajectory* trajectory, const std::vector<std::string>* names) {
+  return simulate(robot, settings, Condition{}, record, trajectory, names);
 }
 
 EpisodeResult simulate(const robot::Robot& robot, const Settings& nominal, const Condition& condition,
-                       const Recording* record, Trajectory* trajectory) {
+                       const Recording* record, Trajectory* trajectory, const std::vector<std::string>* names) {
   detail::ensure_ode_initialized();
   detail::MessageCapture messages;
   // NOTE: QuickStep's constraint order comes from this process-global seed
@@ -100,16 +126,21 @@ EpisodeResult simulate(const robot::Robot& robot, const Settings& nominal, const
 
   const long settle_steps = std::lround(settings.settle / settings.dt);
   const long total_steps = settle_steps + std::lround(settings.seconds / settings.dt);
+  const std::vector<std::string> modules = module_names(robot, names);
   const bool recording = record && trajectory;
+  const long stride = recording ? frame_stride(record->fps, settings.dt) : 1;
   if (recording) {
     *trajectory = Trajectory{};
-    trajectory->fps = record->fps;
+    trajectory->fps = 1.0 / (static_cast<double>(stride) * settings.dt);
     trajectory->settle = settings.settle;
     trajectory->edge = settings.cube_size;
     trajectory->dt = settings.dt;
-    record_frame(world, 0.0, *trajectory);
+    trajectory->gravity = settings.gravity;
+    trajectory->total_mass = world.total_mass();
+    trajectory->modules = modules;
+    for (const auto& h : world.hinges()) trajectory->hinge_modules.push_back(h.module);
+    record_frame(world, 0.0, settings.cube_size, *trajectory);
   }
-  long next_frame = 1;
 
   EpisodeResult r;
   core::Vec3 com = world.com();
@@ -119,7 +150,8 @@ EpisodeResult simulate(const robot::Robot& robot, const Settings& nominal, const
   for (const auto& h : world.hinges())
     if (h.control.kind == robot::Kind::powered && !std::isfinite(target_angle(h.control, settings.seconds))) {
       r.stop = Stop::not_finite;
-      r.reason = "the hinge of module " + robot::default_name(h.module) + " would be driven to a non-finite angle";
+      r.reason = "the hinge of module " + modules[static_cast<std::size_t>(h.module)] +
+                 " would be driven to a non-finite angle";
       break;
     }
   for (long k = 0; k < total_steps && r.stop == Stop::completed; ++k) {
@@ -127,7 +159,7 @@ EpisodeResult simulate(const robot::Robot& robot, const Settings& nominal, const
     const double t = static_cast<double>(k + 1) * settings.dt;
     r.steps = k + 1;
     r.max_sink = std::max(r.max_sink, world.ground_depth());
-    const Check c = check_sane(world);
+    const Check c = check_sane(world, modules);
     if (c.stop != Stop::completed) {
       r.stop = c.stop;
       r.reason = c.reason + " at t = " + core::format_fixed(t, 3) + " s";
@@ -139,10 +171,7 @@ EpisodeResult simulate(const robot::Robot& robot, const Settings& nominal, const
     if (k + 1 == settle_steps) r.start_com = now;
     r.max_height = std::max(r.max_height, now.z());
     com = now;
-    if (recording && t + 1e-9 >= static_cast<double>(next_frame) / record->fps) {
-      record_frame(world, t, *trajectory);
-      ++next_frame;
-    }
+    if (recording && (k + 1) % stride == 0) record_frame(world, t, settings.cube_size, *trajectory);
   }
   r.final_com = com;
   r.seconds = static_cast<double>(std::max(0L, r.steps - settle_steps)) * settings.dt;

@@ -40,18 +40,29 @@ const char* stop_name(Stop stop);
 
 /// Frames to record, if any.
 struct Recording {
-  double fps = 30.0;  ///< frames per second of simulated time, in (0, 1000]
+  double fps = 30.0;  ///< frames per second of simulated time asked for, in (0, 1000]
 };
 
+/// Physics steps from one recorded frame to the next for `fps` at the step `dt`:
+/// max(1, round(1 / (fps dt))), so that frames fall on an even grid.
+long frame_stride(double fps, double dt);
+/// The rate frames are recorded at when `fps` is asked for: 1 / (frame_stride(fps, dt) dt).
+/// It is `fps` only where fps divides the physics rate 1 / dt, and never above that rate.
+double recorded_fps(double fps, double dt);
+
 /// Simulates `robot` (which must be valid) resting on the ground. When `record` is
-/// given, `trajectory` receives every cube's pose and the COM at `record->fps` over the
-/// whole episode, settling included.
+/// given, `trajectory` receives, at recorded_fps(record->fps, dt) over the whole episode,
+/// settling included, every cube's pose, the COM, every hinge's sample and the cubes on
+/// the ground. `names` are the module paths (script::Loaded::paths) that stop reasons and
+/// Trajectory::modules use; without them, or when their count is not the robot's, the
+/// modules are m0, m1, ...
 EpisodeResult simulate(const robot::Robot& robot, const Settings& settings, const Recording* record = nullptr,
-                       Trajectory* trajectory = nullptr);
+                       Trajectory* trajectory = nullptr, const std::vector<std::string>* names = nullptr);
 
 /// The same under `condition` (which must pass check()): the nominal condition gives
 /// exactly the episode above.
 EpisodeResult simulate(const robot::Robot& robot, const Settings& settings, const Condition& condition,
-                       const Recording* record = nullptr, Trajectory* trajectory = nullptr);
+                       const Recording* record = nullptr, Trajectory* trajectory = nullptr,
+                       const std::vector<std::string>* names = nullptr);
 
 }  // namespace adam::sim

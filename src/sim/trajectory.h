@@ -16,6 +16,10 @@ struct HingeSample {
   double target = 0.0;  ///< deg, the oscillator's theta (the initial angle for elastic hinges)
   double rate = 0.0;    ///< deg/s, omega_a
   double torque = 0.0;  ///< N·m applied by the motor or spring in the step that ended at this frame
+  /// J, the hinge's positive work since the start of the episode: max(0, torque x rate)
+  /// summed over every physics step, not only the recorded ones, so that work and power
+  /// are exact whatever the frame rate
+  double positive_work = 0.0;
 };
 
 struct TrajectoryFrame {
@@ -28,10 +32,14 @@ struct TrajectoryFrame {
 };
 
 struct Trajectory {
-  double fps = 30.0;     ///< frames per second of simulated time; frame k is at k / fps
+  /// frames per second of simulated time; frame k is at k / fps. The recorder keeps a
+  /// frame every n physics steps, so this is 1 / (n dt), which may differ from the rate
+  /// asked for (sim::recorded_fps)
+  double fps = 30.0;
   double settle = 1.0;   ///< s; frames before this time belong to the settling phase
   double edge = 0.06;    ///< m, cube edge
   double dt = 0.005;     ///< s, physics step the episode ran with
+  double gravity = 9.81;  ///< m/s^2, of the episode
   double total_mass = 0.0;             ///< kg
   std::vector<std::string> modules;    ///< (nmodule) module paths ("front_left.hip", or m0, m1, ...)
   std::vector<int> hinge_modules;      ///< (nhinge) the module of each hinge, ascending

@@ -18,14 +18,14 @@ std::vector<Condition> reference_conditions(const robot::Robot& robot) {
   return out;
 }
 
-Verification verify(const robot::Robot& robot, const Settings& settings) {
+Verification verify(const robot::Robot& robot, const Settings& settings, const std::vector<std::string>* names) {
   Verification v;
-  const EpisodeResult nominal = simulate(robot, settings, Condition{});
+  const EpisodeResult nominal = simulate(robot, settings, Condition{}, nullptr, nullptr, names);
   v.nominal = nominal.fitness;
   v.nominal_stop = nominal.stop;
   double worst_breaking = 1.0;
   for (const Condition& c : reference_conditions(robot)) {
-    const EpisodeResult e = simulate(robot, settings, c);
+    const EpisodeResult e = simulate(robot, settings, c, nullptr, nullptr, names);
     ConditionResult r;
     r.condition = c;
     r.name = condition_name(c);

@@ -53,7 +53,9 @@ struct Verification {
 };
 
 /// Simulates `robot` (which must be valid) under Condition{} and every reference condition.
-Verification verify(const robot::Robot& robot, const Settings& settings);
+/// `names` are the module paths the reasons name (as for simulate()).
+Verification verify(const robot::Robot& robot, const Settings& settings,
+                    const std::vector<std::string>* names = nullptr);
 
 /// "robust" or "fragile".
 const char* verdict_name(const Verification& v);

@@ -116,8 +116,46 @@ TEST_F(Simulate, TwoProcessesGiveByteIdenticalTrajectories) {
   o.trajectory = dir + "/c.csv";
   ASSERT_EQ(simulate(o).code, 0);
   EXPECT_EQ(a, read_file(dir + "/c.csv"));
-  // 4 s at 30 fps plus the first frame, and a header
-  EXPECT_EQ(std::count(a.begin(), a.end(), '\n'), 122);
+  // 4 s (800 steps) at a frame every 7 steps plus the first frame, three comment lines and a header
+  EXPECT_EQ(std::count(a.begin(), a.end(), '\n'), 800 / 7 + 1 + 4);
+}
+
+TEST_F(Simulate, ATrajectoryRateThatIsNotThePhysicsOnesIsNoted) {
+  SimulateOptions o;
+  o.robot = example("caterpillar");
+  o.seconds = 0.5;
+  o.trajectory = dir + "/t.csv";
+  o.fps = 240;  // more than the 200 steps per second
+  Ran r = simulate(o);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(r.err, o.trajectory + ": note: frames every 1 physics step of 0.005 s: 200.000 fps, not the 240 fps asked for\n");
+  EXPECT_NE(read_file(o.trajectory).find("# adam trajectory (docs/trajectory.md): 200 frames per second"), std::string::npos);
+  o.fps = 30;
+  r = simulate(o);
+  EXPECT_EQ(r.err, o.trajectory + ": note: frames every 7 physics steps of 0.005 s: 28.571 fps, not the 30 fps asked for\n");
+  o.fps = 40;  // a divisor of the physics rate is kept as it is
+  r = simulate(o);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(r.err, "");
+  const std::string csv = read_file(o.trajectory);
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 60 + 1 + 4);  // 1.5 s at 40 fps
+  // the hinge columns are named by the module paths
+  EXPECT_NE(csv.find(",head_angle,head_target,head_rate,head_torque,head_work,s1_angle,"), std::string::npos);
+  EXPECT_NE(csv.find(",cube9_contact,penetration\n"), std::string::npos);
+}
+
+TEST_F(Simulate, StopReasonsNameModulesByTheirPaths) {
+  std::ofstream(dir + "/wild.toml") << "[simulation]\nmotor_stiffness = 100\nmotor_damping = 0.001\n"
+                                       "torque_limit = 100\nspeed_limit = 1000\ndt = 0.02\n";
+  std::ofstream(dir + "/s9.adam") << "robot r body { module base powered { P5 -> P0 : module s9 powered {\n"
+                                     "  P5 -> P0 : module tip powered } } }\n"
+                                     "control { default amplitude 60 frequency 3 }\n";
+  SimulateOptions o;
+  o.robot = dir + "/s9.adam";
+  o.config = dir + "/wild.toml";
+  const Ran r = simulate(o);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("stopped: the hinge of module s9 went to "), std::string::npos) << r.out;
 }
 
 TEST_F(Simulate, UnwritableTrajectoryIsAnError) {
@@ -157,10 +195,10 @@ TEST_F(Simulate, VideoOfTheWholeEpisode) {
   o.size = "320x240";
   const Ran r = simulate(o);
   ASSERT_EQ(r.code, 0) << r.err;
-  // settle 1 s + 2 s at 30 fps, first frame included
-  EXPECT_EQ(ffprobe(o.video), "h264,320,240,91\n");
-  EXPECT_NE(r.out.find("91 frames, 3.03 s, 4 stills"), std::string::npos) << r.out;
-  EXPECT_TRUE(fs::exists(dir + "/frames/frame_0003.png"));
+  // settle 1 s + 2 s at 30 fps: the trajectory's 86 frames, a frame every 7 steps, last 3.01 s
+  EXPECT_EQ(ffprobe(o.video), "h264,320,240,90\n");
+  EXPECT_NE(r.out.find("90 frames, 3.00 s, 3 stills"), std::string::npos) << r.out;
+  EXPECT_TRUE(fs::exists(dir + "/frames/frame_0002.png"));
 }
 
 TEST_F(Simulate, BadMovieRequestsFailBeforeAnythingIsWritten) {

@@ -93,6 +93,19 @@ TEST_F(Verify, AFragileRobotNamesTheConditionThatBrokeItAndStillExitsZero) {
   EXPECT_NE(r.out.find("(worst ratio 0."), std::string::npos) << r.out;
 }
 
+TEST_F(Verify, StopReasonsNameModulesByTheirPaths) {
+  VerifyOptions o;
+  o.robot = write("s9.adam", "robot r body { module base powered { P5 -> P0 : module s9 powered {\n"
+                             "  P5 -> P0 : module tip powered } } }\ncontrol { default amplitude 60 frequency 3 }\n");
+  // gains far too high for the step: the hinges fly past their stops
+  o.config = write("wild.toml", "[simulation]\nmotor_stiffness = 100\nmotor_damping = 0.001\ntorque_limit = 100\n"
+                                "speed_limit = 1000\ndt = 0.02\n");
+  const Ran r = verify(o);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("(stopped: the hinge of module s9 went to "), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("module m"), std::string::npos) << r.out;
+}
+
 TEST_F(Verify, BadInputIsExitOneWithFileLineAndColumn) {
   VerifyOptions o;
   o.robot = write("broken.adam", "robot r\nbody { module a sprocket }\n");

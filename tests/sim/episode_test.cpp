@@ -81,10 +81,10 @@ TEST(Episode, RecordingCoversTheWholeEpisode) {
   Settings s;
   s.settle = 1;
   s.seconds = 2;
-  const Recording rec{30};
+  const Recording rec{40};  // a frame every 5 steps of 5 ms
   Trajectory t;
   simulate(example("caterpillar"), s, &rec, &t);
-  EXPECT_EQ(t.frames.size(), 91u);  // 3 s at 30 fps, plus the first frame
+  EXPECT_EQ(t.frames.size(), 121u);  // 3 s at 40 fps, plus the first frame
   EXPECT_EQ(t.frames.front().time, 0.0);
   EXPECT_NEAR(t.frames.back().time, 3.0, 1e-9);
   EXPECT_EQ(t.frames.front().cubes.size(), 10u);

@@ -66,6 +66,8 @@ World::World(const robot::Robot& robot, const robot::Assembly& assembly, const S
   m_cube_body = plan.cube_body;
   m_cube_offset.resize(assembly.cubes.size());
   m_geoms.resize(assembly.cubes.size());
+  m_ground_feedback.resize(8 * assembly.cubes.size());
+  m_ground_feedback_cube.resize(8 * assembly.cubes.size());
 
   // 1. one body per group of cubes, its frame at the group's centre, axes as the world's
   for (const auto& cubes : plan.bodies) {
@@ -133,6 +135,7 @@ World::World(const robot::Robot& robot, const robot::Assembly& assembly, const S
     dJointSetAMotorParam(hinge.stops, dParamStopCFM2, settings.stop_cfm);
     hinge.control = {m.kind, rest, core::deg_to_rad(m.amplitude), m.frequency,
                      core::deg_to_rad(m.phase)};
+    hinge.target = rest;  // what settling holds
     m_hinges.push_back(hinge);
   }
 }
@@ -148,27 +151,35 @@ double World::hinge_rate(int j) const { return dJointGetHingeAngleRate(m_hinges[
 
 void World::step_controlled(double t) {
   const double tau = t - m_settings.settle;
-  for (const Hinge& h : m_hinges) {
+  for (Hinge& h : m_hinges) {
     const double angle = dJointGetHingeAngle(h.joint);
     const double rate = dJointGetHingeAngleRate(h.joint);
     const bool powered = h.control.kind == robot::Kind::powered;
-    const double target = powered ? target_angle(h.control, tau) : h.control.rest;
-    const MotorCommand c = powered ? powered_motor(target, angle, rate, m_settings)
-                                   : elastic_motor(target, angle, rate, m_settings);
+    h.target = powered ? target_angle(h.control, tau) : h.control.rest;
+    const MotorCommand c = powered ? powered_motor(h.target, angle, rate, m_settings)
+                                   : elastic_motor(h.target, angle, rate, m_settings);
     // the motor row is the law's damper: its torque is gain (velocity - rate')
-    const bool on = c.gain > 0 && c.max_torque > 0;
+    const bool on = motor_on(c);
     dJointSetHingeParam(h.joint, dParamVel, on ? c.velocity : 0.0);
     dJointSetHingeParam(h.joint, dParamFMax, on ? c.max_torque : 0.0);
     if (on) dJointSetHingeParam(h.joint, dParamCFM, 1.0 / c.gain);
     if (c.torque != 0) dJointAddHingeTorque(h.joint, c.torque);
+    h.command = c;
   }
   step();
+  // the torque each law applied, and its work: the hinge turns by rate' dt in the step
+  for (Hinge& h : m_hinges) {
+    const double rate = dJointGetHingeAngleRate(h.joint);
+    h.torque = applied_torque(h.command, rate);
+    h.positive_work += std::max(0.0, h.torque * rate) * m_settings.dt;
+  }
 }
 
 void World::step() {
   m_contacts = 0;
   m_self_contacts = 0;
   m_ground_depth = 0;
+  m_ground_feedbacks = 0;
   dSpaceCollide(m_space, this, &World::near_callback);
   collide_ground();
   set_stops();
@@ -222,7 +233,8 @@ void World::collide_ground() {
   const double half = m_settings.cube_size / 2;
   const double dt = m_settings.dt;
   const double fall = m_settings.gravity * dt * dt;
-  for (dGeomID g : m_geoms) {
+  for (std::size_t cube = 0; cube < m_geoms.size(); ++cube) {
+    dGeomID g = m_geoms[cube];
     dBodyID b = dGeomGetBody(g);
     const dReal* p = dGeomGetPosition(g);
     const dReal* r = dGeomGetRotation(g);
@@ -269,10 +281,23 @@ void World::collide_ground() {
         c.geom.depth = -z;
         m_ground_depth = std::max(m_ground_depth, -z);
       }
-      dJointAttach(dJointCreateContact(m_world, m_contact_group, &c), b, nullptr);
+      dJointID joint = dJointCreateContact(m_world, m_contact_group, &c);
+      dJointAttach(joint, b, nullptr);
+      m_ground_feedback_cube[m_ground_feedbacks] = static_cast<int>(cube);
+      dJointSetFeedback(joint, &m_ground_feedback[m_ground_feedbacks++]);
       ++m_contacts;
     }
   }
+}
+
+std::vector<int> World::ground_contacts() const {
+  std::vector<int> out;
+  for (std::size_t i = 0; i < m_ground_feedbacks; ++i) {
+    // the ground is the contact's second body; f1 is the force on the cube, the normal +z
+    const int cube = m_ground_feedback_cube[i];
+    if (m_ground_feedback[i].f1[2] > 0 && (out.empty() || out.back() != cube)) out.push_back(cube);
+  }
+  return out;
 }
 
 // The stops at +-90 degrees are rows of an angular motor joint of ODE's (dAMotorUser, one

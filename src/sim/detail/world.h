@@ -28,6 +28,11 @@ struct Hinge {
   dJointID joint = nullptr;
   dJointID stops = nullptr;  ///< the angular motor joint whose two rows are the stops
   HingeControl control;
+  // what the last controlled step did (zero before the first)
+  MotorCommand command;        ///< the law's command
+  double target = 0.0;         ///< rad, its target (the rest angle of an elastic hinge)
+  double torque = 0.0;         ///< N·m, applied_torque(command, the rate at the end of the step)
+  double positive_work = 0.0;  ///< J, sum over the controlled steps so far of max(0, torque x that rate) dt
 };
 
 /// ODE's iterative solver (dWorldQuickStep) or its exact one (dWorldStep, a dense LCP whose
@@ -58,6 +63,7 @@ class World {
   double hinge_rate(int j) const;   ///< rad/s
 
   core::Vec3 com() const;  ///< mass-weighted centre of the bodies
+  double total_mass() const { return m_total_mass; }  ///< kg
   /// Pose of every cube, A of module i at 2i, B at 2i+1.
   std::vector<core::Pose> cube_poses() const;
   /// Lowest z of any cube corner.
@@ -66,6 +72,8 @@ class World {
   int self_contact_count() const { return m_self_contacts; }  ///< between two parts of the robot, last step
   /// m, deepest penetration of a cube into the ground at the start of the last step.
   double ground_depth() const { return m_ground_depth; }
+  /// The cubes the ground pushed in the last step (a contact's normal force > 0), ascending.
+  std::vector<int> ground_contacts() const;
 
  private:
   static void near_callback(void* data, dGeomID a, dGeomID b);
@@ -88,6 +96,11 @@ class World {
   int m_contacts = 0;                          ///< contact joints made in the last step
   int m_self_contacts = 0;                     ///< of them, between two parts of the robot
   double m_ground_depth = 0.0;                 ///< m, deepest ground contact of the last step
+  // the forces of the last step's ground contacts (at most 8 per cube, so never reallocated
+  // while ODE holds pointers into it) and the cube of each
+  std::vector<dJointFeedback> m_ground_feedback;  ///< (8 ncube)
+  std::vector<int> m_ground_feedback_cube;        ///< (8 ncube)
+  std::size_t m_ground_feedbacks = 0;             ///< used in the last step
 };
 
 core::Pose pose_of(dBodyID body);
