@@ -52,7 +52,7 @@ TEST_F(Hardening, NoCommandWritesOverItsOwnInput) {
   // another existing file is replaced
   write_file(tmp / "old.csv", "old");
   EXPECT_EQ(run_cli({"simulate", robot, "--seconds", "0.2", "--trajectory", tmp / "old.csv"}).code, 0);
-  EXPECT_EQ(read_file(tmp / "old.csv").rfind("time,", 0), 0u);
+  EXPECT_EQ(read_file(tmp / "old.csv").rfind("# adam trajectory", 0), 0u);
 }
 
 TEST_F(Hardening, OutputsAreCheckedBeforeTheWorkStarts) {

@@ -95,7 +95,7 @@ TEST_F(ReportRun, ThePageAndItsPlotsParseAndThePlotsHaveData) {
     if (src == "plots/path.svg") {
       int vertices = 0;
       for (const auto& points : series) vertices += testing::polyline_vertices(points);
-      EXPECT_GE(vertices, 90) << "3 s at 30 frames per second";
+      EXPECT_GE(vertices, 85) << "3 s at a frame every 7 steps of 5 ms (28.6 frames per second)";
     }
   }
 }
