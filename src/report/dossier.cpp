@@ -26,8 +26,11 @@ namespace fs = std::filesystem;
 // frames per second of the recording: 50 divides the physics rate at every dt the examples
 // use, and resolves footfalls to 20 ms; the movies resample it to their own rate
 constexpr double kRecordFps = 50.0;
-constexpr int kMovieWidth = 640;   // px, each camera's movie and the composite
-constexpr int kMovieHeight = 480;  // px
+// px, each camera's movie and their composite. Encoding four H.264 streams is most of a
+// dossier's time (x264's trellis quantisation above all), hence less than the report's
+// 640x480.
+constexpr int kMovieWidth = 480;
+constexpr int kMovieHeight = 360;
 
 std::uintmax_t folder_bytes(const std::string& dir) {
   std::uintmax_t bytes = 0;
@@ -70,7 +73,7 @@ core::Result<bool> film(const DossierRobot& r, const sim::Trajectory& trajectory
   const auto name = [](const std::string& path) { return fs::path(path).filename().string(); };
   page.views = DossierMovie{name(made->composite.path), "the three cameras", kMovieWidth, kMovieHeight};
   for (std::size_t i = 0; i < cameras.size(); ++i)
-    page.movies.push_back({name(made->movies[i].path), cameras[i].second, kMovieWidth / 2, kMovieHeight / 2});
+    page.movies.push_back({name(made->movies[i].path), cameras[i].second, kMovieWidth, kMovieHeight});
   return true;
 }
 
