@@ -118,10 +118,10 @@ set(ADAM_REPORT_RUN ${CMAKE_CURRENT_BINARY_DIR}/report_run)
 add_test(NAME report_run_setup
   COMMAND sh -c "rm -rf \"$1\" && \"$2\" evolve \"$3\" --out \"$1\" -q > \"$1.log\" 2>&1"
           sh ${ADAM_REPORT_RUN} $<TARGET_FILE:adam> ${PROJECT_SOURCE_DIR}/tests/data/report_run.toml)
-set_tests_properties(report_run_setup PROPERTIES FIXTURES_SETUP report_run TIMEOUT 120)
+set_tests_properties(report_run_setup PROPERTIES FIXTURES_SETUP report_run TIMEOUT 900)
 set(ADAM_TEST_LIBS adam_app adam_media LibXml2::LibXml2 ${OpenCV_LIBS})
 set(ADAM_TEST_PROPERTIES FIXTURES_REQUIRED report_run)
-adam_test(report_command_tests app/report_command_test.cpp app/report_browser_test.cpp)
+adam_test(report_command_tests app/report_command_test.cpp app/report_browser_test.cpp app/inspect_test.cpp)
 unset(ADAM_TEST_PROPERTIES)
 target_compile_definitions(report_command_tests PRIVATE ADAM_REPORT_RUN="${ADAM_REPORT_RUN}")
 add_dependencies(report_command_tests adam adam_test_plugins)

@@ -16,6 +16,7 @@ add_library(adam_report STATIC
   dossier.cpp
   dossier_page.cpp
   dossier_subject.cpp
+  fame_films.cpp
   stage.cpp
   builder.cpp
   box_plot.cpp

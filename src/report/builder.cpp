@@ -8,6 +8,7 @@
 #include "core/version.h"
 #include "media/film.h"
 #include "media/still.h"
+#include "report/fame_films.h"
 #include "report/format.h"
 #include "report/lineage.h"
 #include "report/page.h"
@@ -160,6 +161,20 @@ class ReportBuilder {
     return true;
   }
 
+  // a dossier for each robot of the hall of fame shown, and their race
+  Done films() {
+    auto films = film_fame(m_f, m_run.top(kFameShown), m_stage);
+    if (!films) return films.diagnostics();
+    for (std::size_t i = 0; i < m_data.hall_of_fame.size() && i < films->dossiers.size(); ++i) {
+      m_data.hall_of_fame[i].dossier = films->dossiers[i];
+      if (m_data.hall_of_fame[i].id == m_data.best.id) m_data.best.dossier = films->dossiers[i];
+    }
+    m_data.race = films->race;
+    if (!films->race.empty()) m_data.downloads.push_back({films->race, films->race});
+    m_notes.insert(m_notes.end(), films->notes.begin(), films->notes.end());
+    return true;
+  }
+
   // the run's progress and the lineage of the best
   Done progress() {
     const auto& log = m_run.log();
@@ -239,8 +254,8 @@ core::Result<MadeReport> make_report(const std::string& dir) {
   if (!stage) return stage.diagnostics();
   ReportBuilder builder(*folder, *stage);
   for (Done (ReportBuilder::*step)() :
-       {&ReportBuilder::best, &ReportBuilder::robots, &ReportBuilder::progress, &ReportBuilder::files,
-        &ReportBuilder::page})
+       {&ReportBuilder::best, &ReportBuilder::robots, &ReportBuilder::films, &ReportBuilder::progress,
+        &ReportBuilder::files, &ReportBuilder::page})
   {
     if (core::interrupted()) return core::error_at(dir, 0, 0, "interrupted: the unfinished report was removed");
     if (auto done = (builder.*step)(); !done) return done.diagnostics();

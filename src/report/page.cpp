@@ -112,6 +112,8 @@ Data best_robot(const ReportData& r) {
   d.set("path_plot", picture(b.path_plot));
   d.set("script", b.script_text);
   d.set("script_file", b.script_file);
+  d.set("dossier", b.dossier);
+  d.set("has_dossier", !b.dossier.empty());
 
   const sim::EpisodeResult& e = b.episode;
   Data stats = list();
@@ -162,6 +164,8 @@ Data hall_of_fame(const ReportData& r) {
     c.set("modules", std::to_string(f.modules));
     c.set("still", picture(f.still));
     c.set("script_file", f.script_file);
+    c.set("dossier", f.dossier);
+    c.set("has_dossier", !f.dossier.empty());
     if (f.verdict.empty()) {
       c.set("verify", Data(false));
     } else {
@@ -227,6 +231,8 @@ core::Result<std::string> render_page(std::string_view page_template, const Repo
   d.set("baselines", baselines(r));
   d.set("hall_of_fame", hall_of_fame(r));
   d.set("fame_count", std::to_string(r.hall_of_fame.size()));
+  d.set("has_race", !r.race.empty());
+  d.set("race", r.race);
   d.set("lineage", lineage(r));
   d.set("lineage_steps", std::to_string(r.lineage.empty() ? 0 : r.lineage.size() - 1));
   d.set("lineage_plot", picture(r.lineage_plot));

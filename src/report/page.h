@@ -62,6 +62,7 @@ struct Link {
 
 struct BestRobot {
   std::uint64_t id = 0;
+  std::string dossier;  ///< its dossier's index.html; empty without one
   int iteration_found = 0;
   double fitness = 0.0;              ///< m, as the run measured it
   std::string movie;                 ///< e.g. "best.mp4"
@@ -97,6 +98,7 @@ struct FameCard {
   std::string verdict;          ///< "robust" or "fragile"
   double worst_ratio = 0.0;     ///< in [0, 1]
   std::string worst_condition;
+  std::string dossier;          ///< its dossier's index.html
 };
 
 struct FailureRow {
@@ -114,6 +116,7 @@ struct ReportData {
   BestRobot best;
   std::vector<BaselineCard> baselines;
   std::vector<FameCard> hall_of_fame;
+  std::string race;                  ///< the hall of fame's race movie; empty without one
   std::vector<evo::Record> lineage;  ///< newest first (mother_line)
   Picture lineage_plot;
   std::vector<FailureRow> failures;  ///< the first few

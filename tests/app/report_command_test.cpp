@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "app/commands.h"
+#include "support/mp4_boxes.h"
 #include "support/report_run.h"
 #include "support/video_probe.h"
 #include "support/xml_check.h"
@@ -102,9 +103,15 @@ TEST_F(ReportRun, ThePageAndItsPlotsParseAndThePlotsHaveData) {
 
 TEST_F(ReportRun, TheMovieIsH264WithAPosterAndAFilmstrip) {
   XmlDocument doc(html);
-  const auto sources = doc.values("//video/source/@src");
+  const auto sources = doc.values("//section[@id='best']//video/source/@src");
   ASSERT_EQ(sources.size(), 1u);
-  EXPECT_EQ(doc.values("//video/source/@type"), std::vector<std::string>{"video/mp4"});
+  EXPECT_EQ(doc.values("//section[@id='best']//video/source/@type"), std::vector<std::string>{"video/mp4"});
+  // the hall of fame's race, H.264 that starts at once, as long as the episodes
+  const auto race = doc.values("//section[@id='fame']//video/source/@src");
+  ASSERT_EQ(race, std::vector<std::string>{"race.mp4"});
+  const std::string race_boxes = testing::box_types(testing::mp4_top_level_boxes(report + "/race.mp4"));
+  EXPECT_LT(race_boxes.find("moov"), race_boxes.find("mdat")) << race_boxes;
+  EXPECT_EQ(testing::ffprobe_codec(report + "/race.mp4"), "h264");
   const std::string movie = report + "/" + sources[0];
   EXPECT_EQ(testing::ffprobe_codec(movie), "h264");
   const auto info = testing::probe_movie(movie);

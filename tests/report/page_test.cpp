@@ -68,7 +68,9 @@ ReportData sample() {
     d.hall_of_fame.push_back({r, static_cast<std::uint64_t>(100 + r), 1.3 - 0.1 * r, 10 * r, "mutation", 3,
                               pic("stills/fame_" + std::to_string(r) + ".png"),
                               "robots/fame_" + std::to_string(r) + ".adam",
-                              r == 2 ? "fragile" : "robust", r == 2 ? 0.412 : 0.9, r == 2 ? "exact solver" : "seed 2"});
+                              r == 2 ? "fragile" : "robust", r == 2 ? 0.412 : 0.9, r == 2 ? "exact solver" : "seed 2",
+                              "dossiers/" + std::to_string(100 + r) + "/index.html"});
+  d.race = "race.mp4";
   d.lineage = {{1794, {1646}, evo::Operator::mutation, 44, 1.2657},
                {1646, {1343, 1591}, evo::Operator::crossover_mutation, 41, 1.18},
                {1343, {}, evo::Operator::random, 0, 0.2}};
@@ -117,6 +119,11 @@ TEST(Page, LinksEveryPictureAndFile) {
   EXPECT_EQ(doc.count("//section[@id='fame']//li"), 5u);
   EXPECT_EQ(doc.count("//a[@href='robots/best_1794.adam']"), 1u);
   EXPECT_EQ(doc.count("//link[@rel='stylesheet'][@href='style.css']"), 1u);
+  // each famous robot links its dossier; the race plays above them
+  for (int r = 1; r <= 5; ++r)
+    EXPECT_EQ(doc.count("//section[@id='fame']//li//a[@href='dossiers/" + std::to_string(100 + r) + "/index.html']"),
+              1u);
+  EXPECT_EQ(doc.count("//section[@id='fame']//video/source[@src='race.mp4']"), 1u);
   for (const auto& alt : doc.values("//img/@alt")) EXPECT_FALSE(alt.empty());
 }
 
