@@ -20,11 +20,6 @@ add_library(adam_app STATIC
   plugins.cpp)
 target_link_libraries(adam_app PUBLIC adam_farm adam_runs adam_interop adam_render CLI11::CLI11 ${CMAKE_DL_LIBS})
 
-# the media pipeline and the report, for the commands that draw, film and report
-add_library(adam_media_plugin MODULE media_plugin.cpp)
-target_link_libraries(adam_media_plugin PRIVATE adam_report adam_media)
-adam_plugin(adam_media_plugin adam_media)
-
 add_executable(adam main.cpp)
 target_link_libraries(adam PRIVATE adam_app)
 set_target_properties(adam PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -1,47 +1,27 @@
 #include <CLI/CLI.hpp>
-#include <algorithm>
 #include <ostream>
 #include <string>
 #include <vector>
 
 #include "app/cli_options.h"
 #include "app/commands.h"
+#include "core/text.h"
 #include "core/version.h"
 
 namespace adam::app {
 
 namespace {
 
-// the number of single-letter edits from `a` to `b`
-std::size_t edit_distance(const std::string& a, const std::string& b) {
-  std::vector<std::size_t> row(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    std::size_t diagonal = row[0];
-    row[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      const std::size_t above = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
-      diagonal = above;
-    }
-  }
-  return row[b.size()];
-}
-
 // "unknown command 'chek'; did you mean 'check'?" for a first word that names no command
 std::string unknown_command(const CLI::App& app, int argc, const char* const* argv) {
   if (argc < 2 || argv[1][0] == '-' || argv[1][0] == '\0') return {};
   const std::string word = argv[1];
-  std::string nearest;
-  std::size_t best = 3;  // suggest only what is a couple of letters away
+  std::vector<std::string> names;
   for (const CLI::App* sub : app.get_subcommands({})) {
     if (sub->get_name() == word) return {};
-    const std::size_t d = edit_distance(word, sub->get_name());
-    if (d < best) {
-      best = d;
-      nearest = sub->get_name();
-    }
+    names.push_back(sub->get_name());
   }
+  const std::string nearest = core::nearest_word(word, names);
   return "adam: unknown command '" + word + "'" + (nearest.empty() ? "" : "; did you mean '" + nearest + "'?") +
          "\n(adam --help lists the commands)\n";
 }

@@ -7,7 +7,7 @@
 #include "core/files.h"
 #include "core/limits.h"
 #include "core/numbers.h"
-#include "robot/module.h"
+#include "robot/module_rows.h"
 #include "robot/stats.h"
 #include "script/script.h"
 
@@ -28,20 +28,11 @@ void print_summary(const std::string& file, const script::Loaded& loaded, std::o
       << "  size     " << m(size.x()) << " x " << m(size.y()) << " x " << m(size.z()) << " m\n";
 }
 
-// one row per module: index, path, kind, parent path and how it is attached, in columns
-// as wide as their widest cell
+// the module rows in columns as wide as their widest cell
 void print_modules(const script::Loaded& loaded, std::ostream& out) {
-  const auto& modules = loaded.robot.modules;
   std::vector<std::vector<std::string>> rows = {{"index", "path", "kind", "parent", "attach"}};
-  for (std::size_t i = 0; i < modules.size(); ++i) {
-    const robot::Module& m = modules[i];
-    const bool root = m.parent < 0;
-    const std::string parent = root ? "-" : loaded.paths.at(static_cast<std::size_t>(m.parent));
-    const std::string attach = root ? "-"
-                                    : "P" + std::to_string(m.parent_face) + " -> P" + std::to_string(m.child_face) +
-                                          " orient " + std::to_string(m.orient);
-    rows.push_back({std::to_string(i), loaded.paths.at(i), std::string(robot::kind_name(m.kind)), parent, attach});
-  }
+  for (const auto& r : robot::module_rows(loaded.robot, loaded.paths))
+    rows.push_back({r.index, r.path, r.kind, r.parent, r.attach});
   std::vector<std::size_t> widths(rows.front().size(), 0);
   for (const auto& row : rows)
     for (std::size_t c = 0; c < row.size(); ++c) widths[c] = std::max(widths[c], row[c].size());

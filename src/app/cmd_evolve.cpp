@@ -1,16 +1,16 @@
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <optional>
 #include <ostream>
 
 #include "app/commands.h"
-#include "runs/evaluation_farm.h"
 #include "core/interrupt_guard.h"
-#include "core/progress.h"
 #include "core/numbers.h"
+#include "core/progress.h"
 #include "runs/config.h"
-#include "runs/run_files.h"
+#include "runs/evaluation_farm.h"
 #include "runs/run_session.h"
 
 namespace adam::app {
@@ -88,22 +88,17 @@ int evolve(runs::RunSession& s, evo::Evaluator& pool, int workers, const EvolveO
   }
   // the hall of fame simulated again under reference physics (sim::verify): run.json and
   // the report say which robots' distances belong to them
-  const auto famous = run.top(runs::kHallOfFame);
-  progress.say("verifying the hall of fame (" + std::to_string(famous.size()) + " robots)");
-  std::vector<runs::FameVerdict> verdicts;
-  for (const evo::Individual* ind : famous) {
-    verdicts.push_back(runs::verify_fame(*ind, static_cast<int>(verdicts.size()) + 1, s.config().simulation));
-    if (core::InterruptGuard::interrupted()) {
-      err << "adam: " << core::interrupt_name(core::InterruptGuard::signal_number())
-          << " while verifying the hall of fame; the checkpoint is saved. Resume with:\n"
-          << "  adam evolve --resume " << s.dir() << "\n";
-      return 128 + core::InterruptGuard::signal_number();
-    }
+  progress.say("verifying the hall of fame");
+  auto verdicts = runs::verify_hall_of_fame(run, s.config().simulation);
+  if (!verdicts) {
+    err << "adam: " << core::interrupt_name(core::InterruptGuard::signal_number())
+        << " while verifying the hall of fame; the checkpoint is saved. Resume with:\n"
+        << "  adam evolve --resume " << s.dir() << "\n";
+    return 128 + core::InterruptGuard::signal_number();
   }
-  int robust = 0;
-  for (const auto& v : verdicts) robust += v.robust ? 1 : 0;
-  progress.say("hall of fame: " + std::to_string(robust) + " of " + std::to_string(verdicts.size()) + " robust");
-  s.set_hall_of_fame(std::move(verdicts));
+  const auto robust = std::count_if(verdicts->begin(), verdicts->end(), [](const auto& v) { return v.robust; });
+  progress.say("hall of fame: " + std::to_string(robust) + " of " + std::to_string(verdicts->size()) + " robust");
+  s.set_hall_of_fame(std::move(verdicts).value());
   if (auto saved = s.finish(); !saved) {
     progress.finish();
     err << core::format_all(saved.diagnostics())

@@ -10,10 +10,10 @@
 #include <ostream>
 
 #include "app/commands.h"
-#include "runs/evaluation_farm.h"
 #include "core/interrupt_guard.h"
-#include "core/progress.h"
 #include "core/numbers.h"
+#include "core/progress.h"
+#include "runs/evaluation_farm.h"
 #include "runs/experiment_folder.h"
 #include "runs/experiment_runner.h"
 #include "runs/run_files.h"

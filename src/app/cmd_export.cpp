@@ -3,12 +3,10 @@
 #include <vector>
 
 #include "app/commands.h"
-#include "core/outputs.h"
 #include "core/atomic_file.h"
-#include "core/files.h"
-#include "core/limits.h"
+#include "core/outputs.h"
 #include "interop/formats.h"
-#include "runs/config.h"
+#include "runs/robot_file.h"
 #include "script/script.h"
 
 namespace adam::app {
@@ -38,22 +36,13 @@ int run_export(const ExportOptions& options, std::ostream& out, std::ostream& er
     err << core::format_all(checked.diagnostics());
     return kExitInvalid;
   }
-  const auto config = runs::load_config(options.config);
-  if (!config) {
-    err << core::format_all(config.diagnostics());
+  const auto file = runs::load_robot_file(options.robot, options.config);
+  if (!file) {
+    err << core::format_all(file.diagnostics());
     return kExitInvalid;
   }
-  const sim::Settings& settings = config->simulation;
-  const auto text = core::read_text_file(options.robot, core::kMaxScriptBytes);
-  if (!text) {
-    err << core::format_all(text.diagnostics());
-    return kExitInvalid;
-  }
-  const auto loaded = script::load(*text, core::display_name(options.robot), {settings.cube_size, settings.cube_mass});
-  if (!loaded) {
-    err << core::format_all(loaded.diagnostics());
-    return kExitInvalid;
-  }
+  const sim::Settings& settings = file->settings;
+  const script::Loaded* loaded = &file->loaded;
 
   // every text made before any file is written
   std::vector<std::string> texts;

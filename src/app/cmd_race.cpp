@@ -2,15 +2,12 @@
 #include <ostream>
 
 #include "app/commands.h"
+#include "app/plugins.h"
 #include "core/image_size.h"
 #include "core/interrupt_guard.h"
-#include "core/outputs.h"
-#include "app/plugins.h"
-#include "core/files.h"
-#include "core/limits.h"
 #include "core/numbers.h"
-#include "runs/config.h"
-#include "script/script.h"
+#include "core/outputs.h"
+#include "runs/robot_file.h"
 #include "sim/episode.h"
 
 namespace adam::app {
@@ -32,20 +29,14 @@ int run_race(const RaceOptions& options, std::ostream& out, std::ostream& err) {
     return fail(err, checked.diagnostics());
   const auto size = core::parse_image_size(options.size, true);
   if (!size) return fail(err, size.diagnostics(), kExitUsage);
-  auto config = runs::load_config(options.config);
-  if (!config) return fail(err, config.diagnostics());
-  sim::Settings settings = config->simulation;
-  if (options.seconds) settings.seconds = *options.seconds;
-  if (const auto problems = sim::validate(settings); !problems.empty()) return fail(err, problems);
-
   // every robot is read before any is simulated, and the media library opened
   std::vector<media::RaceEntry> entries;
-  for (const auto& file : options.robots) {
-    const auto text = core::read_text_file(file, core::kMaxScriptBytes);
-    if (!text) return fail(err, text.diagnostics());
-    const auto loaded = script::load(*text, core::display_name(file), {settings.cube_size, settings.cube_mass});
-    if (!loaded) return fail(err, loaded.diagnostics());
-    entries.push_back({loaded->robot, {}, loaded->robot.name});
+  sim::Settings settings;
+  for (const auto& robot : options.robots) {
+    const auto file = runs::load_robot_file(robot, options.config, options.seconds);
+    if (!file) return fail(err, file.diagnostics());
+    settings = file->settings;
+    entries.push_back({file->loaded.robot, {}, file->loaded.robot.name});
   }
   const auto media = media_plugin();
   if (!media) return fail(err, media.diagnostics());

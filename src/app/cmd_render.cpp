@@ -1,12 +1,12 @@
 #include <ostream>
 
 #include "app/commands.h"
-#include "core/image_size.h"
-#include "core/outputs.h"
 #include "app/plugins.h"
 #include "core/atomic_file.h"
 #include "core/files.h"
+#include "core/image_size.h"
 #include "core/limits.h"
+#include "core/outputs.h"
 #include "script/script.h"
 
 namespace adam::app {
@@ -43,7 +43,7 @@ int run_render(const RenderOptions& options, std::ostream& out, std::ostream& er
     err << core::format_all(shaders.diagnostics());
     return kExitInvalid;
   }
-  PictureRequest request;
+  report::PictureRequest request;
   request.width = size->width;
   request.height = size->height;
   request.camera = mode.value_or(render::CameraMode::chase);

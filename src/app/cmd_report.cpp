@@ -6,8 +6,8 @@
 #include <ostream>
 
 #include "app/commands.h"
-#include "core/interrupt_guard.h"
 #include "app/plugins.h"
+#include "core/interrupt_guard.h"
 #include "core/numbers.h"
 #include "runs/run_lock.h"
 

@@ -2,16 +2,14 @@
 #include <ostream>
 
 #include "app/commands.h"
-#include "core/image_size.h"
-#include "core/interrupt_guard.h"
-#include "core/outputs.h"
 #include "app/plugins.h"
 #include "core/atomic_file.h"
-#include "core/files.h"
-#include "core/limits.h"
+#include "core/image_size.h"
+#include "core/interrupt_guard.h"
 #include "core/numbers.h"
-#include "runs/config.h"
+#include "core/outputs.h"
 #include "runs/episode_json.h"
+#include "runs/robot_file.h"
 #include "runs/trajectory_csv.h"
 #include "script/script.h"
 #include "sim/episode.h"
@@ -48,20 +46,15 @@ int fail(std::ostream& err, const core::Diagnostics& d, int code = kExitInvalid)
 
 int run_simulate(const SimulateOptions& options, std::ostream& out, std::ostream& err) {
   if (auto checked = check_simulate_outputs(options); !checked) return fail(err, checked.diagnostics());
-  auto config = runs::load_config(options.config);
-  if (!config) return fail(err, config.diagnostics());
-  sim::Settings settings = config->simulation;
-  if (options.seconds) settings.seconds = *options.seconds;
-  if (const auto problems = sim::validate(settings); !problems.empty()) return fail(err, problems);
-  const auto text = core::read_text_file(options.robot, core::kMaxScriptBytes);
-  if (!text) return fail(err, text.diagnostics());
-  const auto loaded = script::load(*text, core::display_name(options.robot), {settings.cube_size, settings.cube_mass});
-  if (!loaded) return fail(err, loaded.diagnostics());
+  const auto file = runs::load_robot_file(options.robot, options.config, options.seconds);
+  if (!file) return fail(err, file.diagnostics());
+  const sim::Settings& settings = file->settings;
+  const script::Loaded* loaded = &file->loaded;
   // a movie's inputs are checked before the simulation runs; only a movie opens the media
   // library (app/plugins.h)
   media::MovieOptions movie;
   render::ShaderSources shaders;
-  const MediaPlugin* media = nullptr;
+  const report::MediaPlugin* media = nullptr;
   if (!options.video.empty()) {
     const auto size = core::parse_image_size(options.size, true);
     const auto camera = render::camera_mode_from_name(options.camera);

@@ -2,10 +2,8 @@
 #include <ostream>
 
 #include "app/commands.h"
-#include "core/files.h"
-#include "core/limits.h"
 #include "core/numbers.h"
-#include "runs/config.h"
+#include "runs/robot_file.h"
 #include "runs/verification_json.h"
 #include "script/script.h"
 #include "sim/verify.h"
@@ -40,14 +38,10 @@ void print_verification(const std::string& name, const sim::Verification& v, dou
 }  // namespace
 
 int run_verify(const VerifyOptions& options, std::ostream& out, std::ostream& err) {
-  auto config = runs::load_config(options.config);
-  if (!config) return fail(err, config.diagnostics());
-  const sim::Settings& settings = config->simulation;
-  if (const auto problems = sim::validate(settings); !problems.empty()) return fail(err, problems);
-  const auto text = core::read_text_file(options.robot, core::kMaxScriptBytes);
-  if (!text) return fail(err, text.diagnostics());
-  const auto loaded = script::load(*text, core::display_name(options.robot), {settings.cube_size, settings.cube_mass});
-  if (!loaded) return fail(err, loaded.diagnostics());
+  const auto file = runs::load_robot_file(options.robot, options.config);
+  if (!file) return fail(err, file.diagnostics());
+  const sim::Settings& settings = file->settings;
+  const script::Loaded* loaded = &file->loaded;
   const sim::Verification v = sim::verify(loaded->robot, settings, &loaded->paths);
   if (options.json) out << runs::verification_json(loaded->robot.name, v) << "\n";
   else print_verification(loaded->robot.name, v, settings.seconds, out);

@@ -7,9 +7,9 @@
 
 namespace adam::app {
 
-core::Result<const MediaPlugin*> media_plugin() {
+core::Result<const report::MediaPlugin*> media_plugin() {
   static const auto opened = [] {
-    auto table = core::open_plugin<MediaPlugin>(kMediaPluginFile, kMediaPluginEntry, RTLD_LOCAL,
+    auto table = core::open_plugin<report::MediaPlugin>(report::kMediaPluginFile, report::kMediaPluginEntry, RTLD_LOCAL,
                                                 "to draw, film and write reports");
     // one interrupt flag and one temp-file registry for adam and the library (core/interrupt.h)
     if (table) (*table)->use_interrupt_state(core::interrupt_state());

@@ -1,14 +1,14 @@
 #pragma once
-// libadam_media.so (app/media_plugin.h), opened the first time a command draws, films or
+// libadam_media.so (report/media_library.h), opened the first time a command draws, films or
 // writes a report (docs/architecture.md, "Loading"); libadam_mpi.so is farm's
 // (farm/mpi_launcher.h).
 
-#include "app/media_plugin.h"
+#include "report/media_library.h"
 #include "core/result.h"
 
 namespace adam::app {
 
 /// The media pipeline and the report; on failure an error naming the file and why.
-core::Result<const MediaPlugin*> media_plugin();
+core::Result<const report::MediaPlugin*> media_plugin();
 
 }  // namespace adam::app

@@ -14,6 +14,7 @@ add_library(adam_core STATIC
   image_size.cpp
   progress.cpp
   xml.cpp
+  text.cpp
   plugin.cpp)
 target_include_directories(adam_core PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(adam_core PUBLIC adam_flags Eigen3::Eigen ${CMAKE_DL_LIBS})

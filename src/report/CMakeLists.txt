@@ -47,3 +47,9 @@ adam_embed_text(adam_report ${CMAKE_CURRENT_BINARY_DIR}/three_embedded.cpp repor
   adam::report::embedded_libraries ${ADAM_THREE_FILES})
 set_source_files_properties(${CMAKE_CURRENT_BINARY_DIR}/three_embedded.cpp PROPERTIES
   COMPILE_OPTIONS "-Wno-overlength-strings;-O0")
+
+# libadam_media.so: the media pipeline and the report, for the commands that draw, film and
+# report; its table is media_library.h
+add_library(adam_media_plugin MODULE media_library.cpp)
+target_link_libraries(adam_media_plugin PRIVATE adam_report adam_media)
+adam_plugin(adam_media_plugin adam_media)

@@ -12,7 +12,7 @@
 #include "report/stage.h"
 #include "report/templates.h"
 #include "runs/trajectory_csv.h"
-#include "script/printer.h"
+#include "runs/saved_robots.h"
 #include "sim/episode.h"
 #include "sim/gait.h"
 #include "sim/rigid_bodies.h"
@@ -110,7 +110,7 @@ core::Result<MadeDossier> make_dossier(const DossierRobot& r, const std::string&
     page.joints_svg = "joints.svg";
     if (auto w = stage->write(page.joints_svg, joint_traces_svg(trajectory)); !w) return w.diagnostics();
   }
-  page.script = r.script.empty() ? script::print_robot(r.robot) : r.script;
+  page.script = r.script.empty() ? runs::robot_script(r.robot, r.robot.name, {}) : r.script;
   page.script_file = "robot.adam";
   if (auto w = stage->write(page.script_file, page.script); !w) return w.diagnostics();
   if (auto w = stage->write("trajectory.csv", runs::trajectory_csv(trajectory)); !w) return w.diagnostics();

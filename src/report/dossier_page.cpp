@@ -5,7 +5,7 @@
 #include "core/numbers.h"
 #include "report/detail/page_data.h"
 #include "report/format.h"
-#include "robot/module.h"
+#include "robot/module_rows.h"
 
 namespace adam::report {
 
@@ -111,17 +111,12 @@ Data lineage(const DossierLineage& l) {
 Data modules(const DossierPage& p) {
   Data out = list();
   if (!p.robot) return out;
-  for (std::size_t i = 0; i < p.robot->modules.size(); ++i) {
-    const robot::Module& m = p.robot->modules[i];
+  for (const auto& r : robot::module_rows(*p.robot, p.paths)) {
     Data d;
-    d.set("index", std::to_string(i));
-    d.set("path", i < p.paths.size() ? p.paths[i] : robot::default_name(static_cast<int>(i)));
-    d.set("kind", std::string(robot::kind_name(m.kind)));
-    const auto parent = static_cast<std::size_t>(m.parent);
-    d.set("parent", m.parent < 0 ? std::string("— (the root)")
-                                 : (parent < p.paths.size() ? p.paths[parent] : robot::default_name(m.parent)) +
-                                       ", face P" + std::to_string(m.parent_face) + " to P" +
-                                       std::to_string(m.child_face) + ", orientation " + std::to_string(m.orient));
+    d.set("index", r.index);
+    d.set("path", r.path);
+    d.set("kind", r.kind);
+    d.set("parent", r.parent == "-" ? std::string("— (the root)") : r.parent + ", " + r.attach);
     out.push_back(d);
   }
   return out;

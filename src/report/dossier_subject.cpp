@@ -5,7 +5,7 @@
 
 #include "core/numbers.h"
 #include "runs/run_files.h"
-#include "script/printer.h"
+#include "runs/saved_robots.h"
 
 namespace adam::report {
 
@@ -65,7 +65,7 @@ core::Result<DossierRobot> run_robot(const runs::RunFolder& f, std::optional<std
   }
   for (const runs::FameVerdict& v : f.record.hall_of_fame)
     if (v.id == wanted) r.verdict = DossierVerdict{v.robust, v.worst_ratio, v.worst_condition, "recorded by the run", {}};
-  r.script = script::print_robot(r.robot, {"robot " + std::to_string(wanted) + " of run " + f.dir});
+  r.script = runs::robot_script(r.robot, r.robot.name, {"robot " + std::to_string(wanted) + " of run " + f.dir});
   r.source = "Robot " + std::to_string(wanted) + " of run " + f.dir + " (fitness in the run " +
              core::format_fixed(r.lineage->run_fitness, 3) + " m)";
   return r;

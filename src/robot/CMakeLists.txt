@@ -5,5 +5,6 @@ add_library(adam_robot STATIC
   intersect.cpp
   validate.cpp
   stats.cpp
-  codec.cpp)
+  codec.cpp
+  module_rows.cpp)
 target_link_libraries(adam_robot PUBLIC adam_core)

@@ -2,6 +2,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/interrupt.h"
 #include "core/version.h"
 #include "runs/run_files.h"
 #include "sim/verify.h"
@@ -11,6 +12,15 @@ namespace adam::runs {
 FameVerdict verify_fame(const evo::Individual& individual, int rank, const sim::Settings& settings) {
   const sim::Verification v = sim::verify(individual.robot, settings);
   return {rank, individual.id, individual.fitness, v.robust, v.worst_ratio, v.worst_condition};
+}
+
+std::optional<std::vector<FameVerdict>> verify_hall_of_fame(const evo::Evolution& run, const sim::Settings& settings) {
+  std::vector<FameVerdict> verdicts;
+  for (const evo::Individual* ind : run.top(kHallOfFame)) {
+    verdicts.push_back(verify_fame(*ind, static_cast<int>(verdicts.size()) + 1, settings));
+    if (core::interrupted()) return std::nullopt;
+  }
+  return verdicts;
 }
 
 std::string run_json(const evo::Evolution& run, const RunRecord& record) {

@@ -3,6 +3,7 @@
 // read back when the run is resumed or reported. Only the times and the machine differ
 // between a run and the same run resumed.
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -40,6 +41,10 @@ struct FameVerdict {
 
 /// sim::verify of the run's robot of `rank` under the run's settings.
 FameVerdict verify_fame(const evo::Individual& individual, int rank, const sim::Settings& settings);
+
+/// verify_fame of the run's hall of fame (its kHallOfFame best), best first; empty when
+/// an interrupt (core/interrupt.h) stopped it.
+std::optional<std::vector<FameVerdict>> verify_hall_of_fame(const evo::Evolution& run, const sim::Settings& settings);
 
 struct RunRecord {
   std::string config_name;  ///< the config file's stem ("demo")

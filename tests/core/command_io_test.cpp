@@ -11,6 +11,7 @@
 #include "core/image_size.h"
 #include "core/outputs.h"
 #include "core/progress.h"
+#include "core/text.h"
 
 namespace adam::core {
 namespace {
@@ -83,6 +84,22 @@ TEST(Progress, DurationsReadAsAClock) {
   EXPECT_EQ(Progress::duration(252), "4m12s");
   EXPECT_EQ(Progress::duration(3780), "1h03m");
   EXPECT_EQ(Progress::duration(-5), "0s");
+}
+
+TEST(Text, EditDistanceCountsSingleLetterEdits) {
+  EXPECT_EQ(edit_distance("", ""), 0u);
+  EXPECT_EQ(edit_distance("check", "check"), 0u);
+  EXPECT_EQ(edit_distance("chek", "check"), 1u);
+  EXPECT_EQ(edit_distance("kitten", "sitting"), 3u);
+  EXPECT_EQ(edit_distance("", "abc"), 3u);
+}
+
+TEST(Text, NearestWordIsOnlyAFewEditsAway) {
+  const std::vector<std::string> commands = {"check", "fmt", "simulate", "inspect"};
+  EXPECT_EQ(nearest_word("chek", commands), "check");
+  EXPECT_EQ(nearest_word("inspekt", commands), "inspect");
+  EXPECT_EQ(nearest_word("check", commands), "");       // a word of the list
+  EXPECT_EQ(nearest_word("zzzzzzzz", commands), "");    // nothing near
 }
 
 }  // namespace

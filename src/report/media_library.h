@@ -2,7 +2,8 @@
 // What the commands need of the media pipeline and of the report, as one table of
 // functions in libadam_media.so. That library holds render, video, media and report, and
 // brings OSMesa (with LLVM), OpenCV (with FFmpeg, GStreamer, ...) and libpng, so adam
-// opens it only when a command draws, films or writes a report (app/plugins.h).
+// opens it only when a command draws, films or writes a report (app/plugins.h). The table
+// lives here, at the top of the library's subsystems, and the library's entry point beside it.
 
 #include <cstddef>
 #include <cstdint>
@@ -23,7 +24,7 @@
 #include "robot/robot.h"
 #include "sim/trajectory.h"
 
-namespace adam::app {
+namespace adam::report {
 
 inline constexpr char kMediaPluginFile[] = "libadam_media.so";
 inline constexpr char kMediaPluginEntry[] = "adam_media_plugin";
@@ -59,18 +60,18 @@ struct MediaPlugin {
                                            const media::MovieOptions& options) = nullptr;
   /// The PNG bytes of `robot` at rest.
   core::Result<std::string> (*picture_png)(const robot::Robot& robot, const PictureRequest& request) = nullptr;
-  /// report::make_report
-  core::Result<report::MadeReport> (*make_report)(const std::string& run_dir) = nullptr;
-  /// report::make_dossier
-  core::Result<report::MadeDossier> (*make_dossier)(const report::DossierRobot& robot, const std::string& dir) = nullptr;
-  /// report::make_run_dossier
-  core::Result<report::MadeDossier> (*make_run_dossier)(const std::string& run_dir, std::optional<std::uint64_t> id,
+  /// make_report
+  core::Result<MadeReport> (*make_report)(const std::string& run_dir) = nullptr;
+  /// make_dossier
+  core::Result<MadeDossier> (*make_dossier)(const DossierRobot& robot, const std::string& dir) = nullptr;
+  /// make_run_dossier
+  core::Result<MadeDossier> (*make_run_dossier)(const std::string& run_dir, std::optional<std::uint64_t> id,
                                                         const std::string& dir) = nullptr;
-  /// report::make_summary
-  core::Result<report::MadeSummary> (*make_summary)(const runs::SummaryRuns& runs, const std::string& dir) = nullptr;
+  /// make_summary
+  core::Result<MadeSummary> (*make_summary)(const runs::SummaryRuns& runs, const std::string& dir) = nullptr;
 };
 
-}  // namespace adam::app
+}  // namespace adam::report
 
 /// The library's table, valid while the library stays open.
-extern "C" const adam::app::MediaPlugin* adam_media_plugin();
+extern "C" const adam::report::MediaPlugin* adam_media_plugin();

@@ -1,6 +1,6 @@
-// The entry point of libadam_media.so (app/media_plugin.h); built into that library only.
+// The entry point of libadam_media.so (report/media_library.h); built into that library only.
 
-#include "app/media_plugin.h"
+#include "report/media_library.h"
 
 #include "core/interrupt.h"
 #include "core/version.h"
@@ -10,7 +10,7 @@
 #include "render/renderer.h"
 #include "video/png.h"
 
-namespace adam::app {
+namespace adam::report {
 
 namespace {
 
@@ -37,18 +37,18 @@ MediaPlugin make_table() {
   t.write_views = &media::write_views;
   t.write_race = &media::write_race;
   t.picture_png = &picture_png;
-  t.make_report = &report::make_report;
-  t.make_dossier = &report::make_dossier;
-  t.make_run_dossier = &report::make_run_dossier;
-  t.make_summary = &report::make_summary;
+  t.make_report = &make_report;
+  t.make_dossier = &make_dossier;
+  t.make_run_dossier = &make_run_dossier;
+  t.make_summary = &make_summary;
   return t;
 }
 
 }  // namespace
 
-}  // namespace adam::app
+}  // namespace adam::report
 
-extern "C" [[gnu::visibility("default")]] const adam::app::MediaPlugin* adam_media_plugin() {
-  static const adam::app::MediaPlugin table = adam::app::make_table();
+extern "C" [[gnu::visibility("default")]] const adam::report::MediaPlugin* adam_media_plugin() {
+  static const adam::report::MediaPlugin table = adam::report::make_table();
   return &table;
 }

@@ -1,0 +1,36 @@
+#include "core/text.h"
+
+#include <algorithm>
+
+namespace adam::core {
+
+std::size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t above = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diagonal = above;
+    }
+  }
+  return row[b.size()];
+}
+
+std::string nearest_word(const std::string& word, const std::vector<std::string>& words, std::size_t within) {
+  std::string nearest;
+  std::size_t best = within;
+  for (const auto& w : words) {
+    if (w == word) return {};
+    const std::size_t d = edit_distance(word, w);
+    if (d < best) {
+      best = d;
+      nearest = w;
+    }
+  }
+  return nearest;
+}
+
+}  // namespace adam::core
