@@ -55,7 +55,7 @@ target_link_libraries(adam_with_faults PRIVATE adam_app)
 add_dependencies(adam_with_faults adam_test_plugins)
 
 set(ADAM_TEST_LIBS adam_media adam_script ${OpenCV_LIBS})
-adam_test(media_tests media/scene_test.cpp media/movie_test.cpp media/views_test.cpp media/race_test.cpp)
+adam_test(media_tests media/scene_test.cpp media/movie_test.cpp media/views_test.cpp media/race_test.cpp media/timelapse_test.cpp)
 
 set(ADAM_TEST_LIBS adam_runs)
 adam_test(runs_tests runs/config_test.cpp runs/saved_robots_test.cpp runs/experiment_test.cpp

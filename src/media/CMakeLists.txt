@@ -6,6 +6,7 @@ add_library(adam_media STATIC
   film.cpp
   views.cpp
   race.cpp
+  timelapse.cpp
   detail/frames.cpp
   detail/stills.cpp
   detail/movie_run.cpp
