@@ -29,7 +29,7 @@ const std::map<std::string, std::set<std::string>> kAllowed = {
     {"runs", {"script", "sim", "evo", "farm", "robot", "core"}},
     {"interop", {"sim", "robot", "core"}},
     {"report", {"runs", "media", "render", "video", "stats", "sim", "evo", "robot", "core"}},
-    {"app", {"report", "runs", "media", "interop", "render", "video", "script", "sim", "robot", "core"}},
+    {"app", {"report", "runs", "interop", "render", "script", "sim", "robot", "core"}},
 };
 
 // the include prefix of each third-party library, and the one subsystem that may use it

@@ -1,6 +1,6 @@
 #pragma once
 // A real recorded episode for the replay tests: the quadruped example (11 modules) over
-// 1 s of settling and 10 s timed, at 30 frames per second, with its module paths.
+// 1 s of settling and 10 s timed, at 40 frames per second, with its module paths.
 
 #include <gtest/gtest.h>
 
@@ -24,9 +24,9 @@ inline RecordedEpisode quadruped_episode() {
   sim::Settings settings;
   settings.seconds = 10.0;
   settings.settle = 1.0;
-  const sim::Recording recording{30.0};
-  sim::simulate(out.robot, settings, &recording, &out.trajectory);
-  if (out.trajectory.modules.empty()) out.trajectory.modules = loaded->paths;
+  // 40 fps divides the physics rate (200 Hz): 441 frames on an even grid
+  const sim::Recording recording{40.0};
+  sim::simulate(out.robot, settings, &recording, &out.trajectory, &loaded->paths);
   return out;
 }
 

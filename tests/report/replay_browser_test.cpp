@@ -91,7 +91,7 @@ TEST_F(ReplayInBrowser, ShowsTheRobotAndFollowsTheSlider) {
   ASSERT_TRUE(s["ok"].get<bool>()) << s.dump();
   const long pixels = s["width"].get<long>() * s["height"].get<long>();
   EXPECT_EQ(s["width"].get<long>(), 960);
-  EXPECT_EQ(s["frames"].get<long>(), 331);
+  EXPECT_EQ(s["frames"].get<long>(), 441);
   EXPECT_EQ(s["cubes"].get<long>(), 22);
   // the robot covers a good part of the picture, drawn in the modules' greys
   EXPECT_GT(s["robot_before"].get<long>(), pixels / 50) << s.dump();
@@ -101,8 +101,8 @@ TEST_F(ReplayInBrowser, ShowsTheRobotAndFollowsTheSlider) {
   EXPECT_GT(s["background"].get<long>(), pixels / 10) << s.dump();
   EXPECT_LT(s["background"].get<long>(), pixels * 9 / 10) << s.dump();
   EXPECT_GT(s["changed"].get<long>(), pixels / 200) << s.dump();
-  EXPECT_EQ(s["later_frame"].get<long>(), 247);
-  EXPECT_EQ(s["clock"].get<std::string>(), "t = 8.23 s");
+  EXPECT_EQ(s["later_frame"].get<long>(), 330);  // round(0.75 x 441) - 1
+  EXPECT_EQ(s["clock"].get<std::string>(), "t = 8.25 s");  // 330 / 40 fps
   EXPECT_TRUE(std::regex_match(s["distance"].get<std::string>(), std::regex("distance [0-9]+\\.[0-9]{3} m")));
   // pointing at cubes names their modules
   EXPECT_GE(s["picks"].get<long>(), 8) << s.dump();

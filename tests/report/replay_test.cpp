@@ -115,14 +115,14 @@ TEST(Replay, WritesThePageItsScriptsAndDebiansThreeJs) {
 TEST(Replay, RealEpisodeIsCompactAndDeterministic) {
   const auto episode = testing::quadruped_episode();
   ASSERT_EQ(episode.robot.modules.size(), 11u);
-  ASSERT_EQ(episode.trajectory.frames.size(), 331u);
+  ASSERT_EQ(episode.trajectory.frames.size(), 441u);
   auto a = episode_script(episode.robot, episode.trajectory);
   auto b = episode_script(episode.robot, episode.trajectory);
   ASSERT_TRUE(a.ok());
   EXPECT_EQ(*a, *b);
   EXPECT_LT(a->size(), 2'000'000u);
   EXPECT_NE(a->find("\"front_left.hip\""), std::string::npos);
-  std::cout << "episode.js of the quadruped (11 modules, 331 frames): " << a->size() << " bytes\n";
+  std::cout << "episode.js of the quadruped (11 modules, 441 frames): " << a->size() << " bytes\n";
 }
 
 }  // namespace
