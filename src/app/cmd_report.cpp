@@ -13,7 +13,7 @@
 
 namespace adam::app {
 
-int write_report(const std::string& dir, std::ostream& out, std::ostream& err) {
+int write_report(const std::string& dir, std::ostream& out, std::ostream& err, bool timelapse) {
   const auto start = std::chrono::steady_clock::now();
   const auto media = media_plugin();
   if (!media) {
@@ -21,7 +21,7 @@ int write_report(const std::string& dir, std::ostream& out, std::ostream& err) {
         << " is as it was\n";
     return kExitInvalid;
   }
-  const auto made = (*media)->make_report(dir);
+  const auto made = (*media)->make_report(dir, report::ReportOptions{timelapse});
   if (!made) {
     err << core::format_all(made.diagnostics()) << "adam: no report was written; the run folder " << dir
         << " is as it was (try again with: adam report " << dir << ")\n";
@@ -44,7 +44,7 @@ int run_report(const ReportOptions& options, std::ostream& out, std::ostream& er
       err << core::format_all(lock.diagnostics());
       return kExitInvalid;
     }
-    return write_report(options.run_dir, out, err);
+    return write_report(options.run_dir, out, err, !options.no_timelapse);
   }
   return write_report(options.run_dir, out, err);  // says that it is no run folder
 }

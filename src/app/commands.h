@@ -120,12 +120,13 @@ struct RaceOptions {
 int run_race(const RaceOptions& options, std::ostream& out, std::ostream& err);
 
 struct ReportOptions {
-  std::string run_dir;  ///< a run folder of `adam evolve`
+  std::string run_dir;        ///< a run folder of `adam evolve`
+  bool no_timelapse = false;  ///< leave out the movie of the new bests (timelapse.mp4)
 };
 /// Writes RUN_DIR/report/index.html and its files, holding the run folder's lock.
 int run_report(const ReportOptions& options, std::ostream& out, std::ostream& err);
 /// The same without the lock, for `adam evolve`, which holds it, at the end of a run.
-int write_report(const std::string& dir, std::ostream& out, std::ostream& err);
+int write_report(const std::string& dir, std::ostream& out, std::ostream& err, bool timelapse = true);
 
 struct ExportOptions {
   std::string robot;

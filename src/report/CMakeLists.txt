@@ -17,6 +17,7 @@ add_library(adam_report STATIC
   dossier_page.cpp
   dossier_subject.cpp
   fame_films.cpp
+  timelapse_film.cpp
   stage.cpp
   builder.cpp
   box_plot.cpp

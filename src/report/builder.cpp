@@ -16,6 +16,7 @@
 #include "report/run_plots.h"
 #include "report/stage.h"
 #include "report/templates.h"
+#include "report/timelapse_film.h"
 #include "robot/stats.h"
 #include "runs/baselines.h"
 #include "runs/run_files.h"
@@ -60,8 +61,8 @@ using Done = core::Result<bool>;
 // fills a ReportData section by section, writing each file into the staged folder
 class ReportBuilder {
  public:
-  ReportBuilder(const runs::RunFolder& folder, const ReportStage& stage)
-      : m_f(folder), m_run(*folder.run), m_stage(stage), m_geometry(folder.config.evolution.geometry),
+  ReportBuilder(const runs::RunFolder& folder, const ReportStage& stage, const ReportOptions& options)
+      : m_f(folder), m_run(*folder.run), m_stage(stage), m_options(options), m_geometry(folder.config.evolution.geometry),
         m_seconds(folder.config.simulation.seconds) {
     m_data.run = run_facts(folder);
     m_data.settings = folder.config.simulation;
@@ -175,6 +176,16 @@ class ReportBuilder {
     return true;
   }
 
+  // the new bests one after the other, unless asked not to
+  Done timelapse() {
+    if (!m_options.timelapse) return true;
+    auto movie = film_timelapse(m_f, m_stage);
+    if (!movie) return movie.diagnostics();
+    m_data.timelapse = *movie;
+    m_data.downloads.push_back({*movie, *movie});
+    return true;
+  }
+
   // the run's progress and the lineage of the best
   Done progress() {
     const auto& log = m_run.log();
@@ -238,6 +249,7 @@ class ReportBuilder {
   const runs::RunFolder& m_f;
   const evo::Evolution& m_run;
   const ReportStage& m_stage;
+  const ReportOptions m_options;
   const robot::Geometry m_geometry;
   const double m_seconds;  // s, the timed phase that fitness measures
   ReportData m_data;
@@ -247,15 +259,15 @@ class ReportBuilder {
 
 }  // namespace
 
-core::Result<MadeReport> make_report(const std::string& dir) {
+core::Result<MadeReport> make_report(const std::string& dir, const ReportOptions& options) {
   auto folder = runs::read_run_folder(dir, runs::Need::population);
   if (!folder) return folder.diagnostics();
   auto stage = ReportStage::open(dir);
   if (!stage) return stage.diagnostics();
-  ReportBuilder builder(*folder, *stage);
+  ReportBuilder builder(*folder, *stage, options);
   for (Done (ReportBuilder::*step)() :
-       {&ReportBuilder::best, &ReportBuilder::robots, &ReportBuilder::films, &ReportBuilder::progress,
-        &ReportBuilder::files, &ReportBuilder::page})
+       {&ReportBuilder::best, &ReportBuilder::robots, &ReportBuilder::films, &ReportBuilder::timelapse,
+        &ReportBuilder::progress, &ReportBuilder::files, &ReportBuilder::page})
   {
     if (core::interrupted()) return core::error_at(dir, 0, 0, "interrupted: the unfinished report was removed");
     if (auto done = (builder.*step)(); !done) return done.diagnostics();

@@ -16,7 +16,11 @@ struct MadeReport {
   core::Diagnostics notes;     ///< warnings, e.g. that the new simulation differs from the run's
 };
 
+struct ReportOptions {
+  bool timelapse = true;  ///< film the new bests one after the other (timelapse.mp4)
+};
+
 /// Writes RUN_DIR/report/; on failure the previous report (or none) is left in place.
-core::Result<MadeReport> make_report(const std::string& run_dir);
+core::Result<MadeReport> make_report(const std::string& run_dir, const ReportOptions& options = {});
 
 }  // namespace adam::report

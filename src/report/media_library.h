@@ -61,7 +61,7 @@ struct MediaPlugin {
   /// The PNG bytes of `robot` at rest.
   core::Result<std::string> (*picture_png)(const robot::Robot& robot, const PictureRequest& request) = nullptr;
   /// make_report
-  core::Result<MadeReport> (*make_report)(const std::string& run_dir) = nullptr;
+  core::Result<MadeReport> (*make_report)(const std::string& run_dir, const ReportOptions& options) = nullptr;
   /// make_dossier
   core::Result<MadeDossier> (*make_dossier)(const DossierRobot& robot, const std::string& dir) = nullptr;
   /// make_run_dossier

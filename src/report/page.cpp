@@ -232,6 +232,8 @@ core::Result<std::string> render_page(std::string_view page_template, const Repo
   d.set("hall_of_fame", hall_of_fame(r));
   d.set("fame_count", std::to_string(r.hall_of_fame.size()));
   d.set("has_race", !r.race.empty());
+  d.set("has_timelapse", !r.timelapse.empty());
+  d.set("timelapse", r.timelapse);
   d.set("race", r.race);
   d.set("lineage", lineage(r));
   d.set("lineage_steps", std::to_string(r.lineage.empty() ? 0 : r.lineage.size() - 1));

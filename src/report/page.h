@@ -117,6 +117,7 @@ struct ReportData {
   std::vector<BaselineCard> baselines;
   std::vector<FameCard> hall_of_fame;
   std::string race;                  ///< the hall of fame's race movie; empty without one
+  std::string timelapse;             ///< the new bests one after the other; empty without one
   std::vector<evo::Record> lineage;  ///< newest first (mother_line)
   Picture lineage_plot;
   std::vector<FailureRow> failures;  ///< the first few
