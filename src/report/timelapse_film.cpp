@@ -21,7 +21,9 @@ core::Result<std::string> film_timelapse(const runs::RunFolder& folder, const Re
     const std::size_t i = shown == 1 ? n - 1 : k * (n - 1) / (shown - 1);
     const evo::NewBest& best = bests[i];
     media::TimelapseEntry e{best.robot, {}, {}};
-    const sim::Recording recording{30.0};
+    // 40 fps divides the usual physics rate (200 Hz), so the recording reaches the end of
+    // the timed phase; the movie resamples it to its 30 fps
+    const sim::Recording recording{40.0};
     sim::simulate(best.robot, settings, &recording, &e.trajectory);
     e.caption = {"new best " + std::to_string(i + 1) + " of " + std::to_string(n),
                  "iteration " + std::to_string(best.iteration),

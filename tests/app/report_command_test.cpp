@@ -112,6 +112,16 @@ TEST_F(ReportRun, TheMovieIsH264WithAPosterAndAFilmstrip) {
   const std::string race_boxes = testing::box_types(testing::mp4_top_level_boxes(report + "/race.mp4"));
   EXPECT_LT(race_boxes.find("moov"), race_boxes.find("mdat")) << race_boxes;
   EXPECT_EQ(testing::ffprobe_codec(report + "/race.mp4"), "h264");
+  // the timelapse: each new best (at most 12) for 2 s of its timed phase at 30 fps
+  const auto timelapse = doc.values("//section[@id='progress']//video/source/@src");
+  ASSERT_EQ(timelapse, std::vector<std::string>{"timelapse.mp4"});
+  std::size_t bests = 0;
+  for ([[maybe_unused]] const auto& e : fs::directory_iterator(dir + "/best")) ++bests;
+  const auto lapse = testing::probe_movie(report + "/timelapse.mp4");
+  ASSERT_TRUE(lapse.opened);
+  EXPECT_EQ(lapse.frames, static_cast<int>(std::min<std::size_t>(bests, 12) * 60));
+  const std::string lapse_boxes = testing::box_types(testing::mp4_top_level_boxes(report + "/timelapse.mp4"));
+  EXPECT_LT(lapse_boxes.find("moov"), lapse_boxes.find("mdat")) << lapse_boxes;
   const std::string movie = report + "/" + sources[0];
   EXPECT_EQ(testing::ffprobe_codec(movie), "h264");
   const auto info = testing::probe_movie(movie);
@@ -231,6 +241,19 @@ TEST_F(ReportCommand, AFolderThatIsNotARunFails) {
   EXPECT_NE(err.str().find("run.json: error: is missing"), std::string::npos) << err.str();
   const char* argv[] = {"adam", "report"};
   EXPECT_EQ(run_cli(2, argv, out, err), kExitUsage);
+}
+
+TEST_F(ReportRun, NoTimelapseLeavesItOut) {
+  char tmpl[] = "/tmp/adam_no_timelapse_XXXXXX";
+  const std::string copy = std::string(mkdtemp(tmpl)) + "/run";
+  fs::copy(dir, copy, fs::copy_options::recursive);
+  fs::remove_all(copy + "/report");
+  std::ostringstream out, err;
+  ASSERT_EQ(run_report({copy, true}, out, err), kExitOk) << err.str();
+  EXPECT_FALSE(fs::exists(copy + "/report/timelapse.mp4"));
+  EXPECT_TRUE(fs::exists(copy + "/report/race.mp4"));
+  EXPECT_EQ(XmlDocument(read_file(copy + "/report/index.html")).count("//section[@id='progress']//video"), 0u);
+  fs::remove_all(fs::path(copy).parent_path());
 }
 
 }  // namespace
