@@ -28,6 +28,11 @@ std::string unknown_command(const CLI::App& app, int argc, const char* const* ar
 
 }  // namespace
 
+int fail(std::ostream& err, const core::Diagnostics& problems, int code) {
+  err << core::format_all(problems);
+  return code;
+}
+
 int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& err, EvaluatorFactory evaluator) {
   CLI::App app{"Adam: co-evolve the body and brain of modular hinge robots, simulate them, and show the results."};
   app.name("adam");

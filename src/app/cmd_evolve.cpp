@@ -19,11 +19,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-int fail(std::ostream& err, const core::Diagnostics& d) {
-  err << core::format_all(d);
-  return kExitInvalid;
-}
-
 // a new run's folder and config, or the run in --resume's folder
 core::Result<runs::RunSession> setup_run(const EvolveOptions& o) {
   if (!o.resume.empty()) return runs::RunSession::resume(o.resume, fs::path(o.resume).filename().string());

@@ -24,11 +24,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-int fail(std::ostream& err, const core::Diagnostics& d) {
-  err << core::format_all(d);
-  return kExitInvalid;
-}
-
 // "1 variant", "2 variants"
 std::string count(std::size_t n, const std::string& what) { return std::to_string(n) + " " + what + (n == 1 ? "" : "s"); }
 

@@ -37,10 +37,7 @@ int run_export(const ExportOptions& options, std::ostream& out, std::ostream& er
     return kExitInvalid;
   }
   const auto file = runs::load_robot_file(options.robot, options.config);
-  if (!file) {
-    err << core::format_all(file.diagnostics());
-    return kExitInvalid;
-  }
+  if (!file) return fail(err, file.diagnostics());
   const sim::Settings& settings = file->settings;
   const script::Loaded* loaded = &file->loaded;
 
@@ -48,19 +45,13 @@ int run_export(const ExportOptions& options, std::ostream& out, std::ostream& er
   std::vector<std::string> texts;
   for (const auto& [format, path] : outputs) {
     auto made = interop::export_robot(format, loaded->robot, loaded->paths, settings);
-    if (!made) {
-      err << core::format_all(made.diagnostics());
-      return kExitInvalid;
-    }
+    if (!made) return fail(err, made.diagnostics());
     texts.push_back(std::move(made).value());
   }
   for (std::size_t i = 0; i < outputs.size(); ++i) {
     const auto& [format, path] = outputs[i];
     const auto written = core::write_file_atomic(path, texts[i]);
-    if (!written) {
-      err << core::format_all(written.diagnostics());
-      return kExitInvalid;
-    }
+    if (!written) return fail(err, written.diagnostics());
     out << loaded->robot.name << ": " << interop::format_name(format) << " written to " << path << "\n";
   }
   return kExitOk;

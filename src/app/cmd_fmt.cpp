@@ -14,15 +14,9 @@ int run_fmt(const FmtOptions& options, std::ostream& out, std::ostream& err) {
     return kExitUsage;
   }
   const auto text = core::read_text_file(options.file, core::kMaxScriptBytes);
-  if (!text) {
-    err << core::format_all(text.diagnostics());
-    return kExitInvalid;
-  }
+  if (!text) return fail(err, text.diagnostics());
   const auto canonical = script::format(*text, core::display_name(options.file));
-  if (!canonical) {
-    err << core::format_all(canonical.diagnostics());
-    return kExitInvalid;
-  }
+  if (!canonical) return fail(err, canonical.diagnostics());
   if (options.check) {
     if (*canonical == *text) return kExitOk;
     err << options.file << ": not in canonical form (run 'adam fmt -i " << options.file << "')\n";
@@ -34,10 +28,7 @@ int run_fmt(const FmtOptions& options, std::ostream& out, std::ostream& err) {
   }
   if (*canonical == *text) return kExitOk;
   const auto written = core::write_file_atomic(options.file, *canonical);
-  if (!written) {
-    err << core::format_all(written.diagnostics());
-    return kExitInvalid;
-  }
+  if (!written) return fail(err, written.diagnostics());
   return kExitOk;
 }
 

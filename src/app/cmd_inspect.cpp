@@ -11,15 +11,6 @@ namespace adam::app {
 
 namespace fs = std::filesystem;
 
-namespace {
-
-int fail(std::ostream& err, const core::Diagnostics& d) {
-  err << core::format_all(d);
-  return kExitInvalid;
-}
-
-}  // namespace
-
 int run_inspect(const InspectOptions& options, std::ostream& out, std::ostream& err) {
   std::error_code ec;
   const bool run = fs::is_directory(options.target, ec);

@@ -12,15 +12,6 @@
 
 namespace adam::app {
 
-namespace {
-
-int fail(std::ostream& err, const core::Diagnostics& d, int code = kExitInvalid) {
-  err << core::format_all(d);
-  return code;
-}
-
-}  // namespace
-
 int run_race(const RaceOptions& options, std::ostream& out, std::ostream& err) {
   std::vector<std::string> inputs = options.robots;
   inputs.push_back(options.config);

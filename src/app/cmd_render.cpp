@@ -17,32 +17,17 @@ int run_render(const RenderOptions& options, std::ostream& out, std::ostream& er
     return kExitInvalid;
   }
   const auto size = core::parse_image_size(options.size);
-  if (!size) {
-    err << core::format_all(size.diagnostics());
-    return kExitUsage;
-  }
+  if (!size) return fail(err, size.diagnostics(), kExitUsage);
   const auto mode = render::camera_mode_from_name(options.camera);
   const auto text = core::read_text_file(options.file, core::kMaxScriptBytes);
-  if (!text) {
-    err << core::format_all(text.diagnostics());
-    return kExitInvalid;
-  }
+  if (!text) return fail(err, text.diagnostics());
   const auto loaded = script::load(*text, core::display_name(options.file));
-  if (!loaded) {
-    err << core::format_all(loaded.diagnostics());
-    return kExitInvalid;
-  }
+  if (!loaded) return fail(err, loaded.diagnostics());
   // drawing needs the media library (app/plugins.h), opened once the robot is known good
   const auto media = media_plugin();
-  if (!media) {
-    err << core::format_all(media.diagnostics());
-    return kExitInvalid;
-  }
+  if (!media) return fail(err, media.diagnostics());
   const auto shaders = (*media)->load_shaders(options.shaders);
-  if (!shaders) {
-    err << core::format_all(shaders.diagnostics());
-    return kExitInvalid;
-  }
+  if (!shaders) return fail(err, shaders.diagnostics());
   report::PictureRequest request;
   request.width = size->width;
   request.height = size->height;
@@ -50,10 +35,7 @@ int run_render(const RenderOptions& options, std::ostream& out, std::ostream& er
   request.shaders = &shaders.value();
   if (options.labels) request.labels = loaded->paths;
   const auto png = (*media)->picture_png(loaded->robot, request);
-  if (!png) {
-    err << core::format_all(png.diagnostics());
-    return kExitInvalid;
-  }
+  if (!png) return fail(err, png.diagnostics());
   if (auto written = core::write_file_atomic(options.png, *png); !written) {
     err << options.png << ": error: cannot write the picture (" << written.diagnostics().front().message << ")\n";
     return kExitInvalid;

@@ -40,10 +40,7 @@ int run_report(const ReportOptions& options, std::ostream& out, std::ostream& er
   if (std::filesystem::is_directory(options.run_dir, ec)) {
     // one process at a time in a run folder
     auto lock = runs::RunLock::acquire(options.run_dir);
-    if (!lock) {
-      err << core::format_all(lock.diagnostics());
-      return kExitInvalid;
-    }
+    if (!lock) return fail(err, lock.diagnostics());
     return write_report(options.run_dir, out, err, !options.no_timelapse);
   }
   return write_report(options.run_dir, out, err);  // says that it is no run folder

@@ -37,11 +37,6 @@ core::Result<bool> check_simulate_outputs(const SimulateOptions& o) {
   return core::check_outputs({o.robot, o.config, o.shaders}, outputs);
 }
 
-int fail(std::ostream& err, const core::Diagnostics& d, int code = kExitInvalid) {
-  err << core::format_all(d);
-  return code;
-}
-
 }  // namespace
 
 int run_simulate(const SimulateOptions& options, std::ostream& out, std::ostream& err) {

@@ -12,11 +12,6 @@ namespace adam::app {
 
 namespace {
 
-int fail(std::ostream& err, const core::Diagnostics& d) {
-  err << core::format_all(d);
-  return kExitInvalid;
-}
-
 void print_verification(const std::string& name, const sim::Verification& v, double seconds, std::ostream& out) {
   const auto f = [](double x, int d = 3) { return core::format_fixed(x, d); };
   out << name << ": " << f(v.nominal) << " m in " << core::format_double(seconds) << " s (nominal"

@@ -9,11 +9,15 @@
 #include <string>
 #include <vector>
 
+#include "core/diagnostic.h"
 #include "runs/evaluation_farm.h"
 
 namespace adam::app {
 
 enum ExitCode { kExitOk = 0, kExitInvalid = 1, kExitUsage = 2 };
+
+/// Writes `problems` to `err` and returns `code`: how a command stops on bad input.
+int fail(std::ostream& err, const core::Diagnostics& problems, int code = kExitInvalid);
 
 struct CheckOptions {
   std::vector<std::string> files;
