@@ -22,9 +22,9 @@ CLI::Validator path_validator() {
 CLI::Validator camera_validator() {
   return CLI::Validator(
       [](std::string& text) -> std::string {
-        return render::camera_mode_from_name(text) ? "" : "expected chase, top or fixed, got '" + text + "'";
+        return render::camera_mode_from_name(text) ? "" : "expected chase, side, top or fixed, got '" + text + "'";
       },
-      "chase|top|fixed");
+      "chase|side|top|fixed");
 }
 
 void add_render_options(CLI::App& command, RenderOptions& options) {
@@ -34,7 +34,7 @@ void add_render_options(CLI::App& command, RenderOptions& options) {
   command.add_option("--png", options.png, "Picture to write (.png)")->required()->check(path_validator());
   command.add_option("--size", options.size, "Picture size in pixels")->check(image_size_validator(false))
       ->capture_default_str();
-  command.add_option("--camera", options.camera, "Camera: chase (from the side and above), top, or fixed")
+  command.add_option("--camera", options.camera, "Camera: chase (from the side and above), side (level, from its right), top, or fixed")
       ->check(camera_validator())
       ->capture_default_str();
   command.add_option("--shaders", options.shaders, "Load the shaders from this directory instead of the built-in ones")
@@ -58,7 +58,7 @@ void add_simulate_options(CLI::App& command, SimulateOptions& o) {
                     ->check(path_validator());
   command.add_option("--size", o.size, "Movie size in pixels, both even")->check(image_size_validator(true))
       ->capture_default_str();
-  command.add_option("--camera", o.camera, "Camera: chase (follows the robot), top, or fixed")
+  command.add_option("--camera", o.camera, "Camera: chase (follows the robot), side (level, from its right), top, or fixed")
       ->check(camera_validator())
       ->capture_default_str();
   command.add_option("--frames", o.frames, "Also write PNG stills of the movie into this folder")
