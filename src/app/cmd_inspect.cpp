@@ -1,15 +1,39 @@
+#include <algorithm>
 #include <filesystem>
+#include <optional>
 #include <ostream>
 
 #include "app/commands.h"
 #include "app/plugins.h"
 #include "core/interrupt_guard.h"
+#include "core/files.h"
 #include "core/numbers.h"
 #include "runs/robot_file.h"
+#include "runs/run_lock.h"
 
 namespace adam::app {
 
 namespace fs = std::filesystem;
+
+namespace {
+
+// a dossier replaces what is at its folder: only an earlier dossier, never an input
+core::Result<bool> check_dossier_folder(const std::string& dir, const std::string& target) {
+  std::error_code ec;
+  if (dir.empty()) return core::error_at("", 0, 0, "--out: the path is empty");
+  const fs::path folder = fs::weakly_canonical(dir, ec);
+  const fs::path input = fs::weakly_canonical(target, ec);
+  const auto [end, rest] = std::mismatch(folder.begin(), folder.end(), input.begin(), input.end());
+  if (end == folder.end())
+    return core::error_at(dir, 0, 0, "--out holds " + target + ", which the dossier would replace; choose another --out");
+  if (!fs::exists(folder, ec)) return true;
+  const auto page = core::read_text_file((folder / "index.html").string(), 1 << 20);
+  if (!fs::is_directory(folder, ec) || !page || page->find("Adam dossier") == std::string::npos)
+    return core::error_at(dir, 0, 0, "exists and is not a dossier, which --out would replace; choose another --out");
+  return true;
+}
+
+}  // namespace
 
 int run_inspect(const InspectOptions& options, std::ostream& out, std::ostream& err) {
   std::error_code ec;
@@ -33,6 +57,15 @@ int run_inspect(const InspectOptions& options, std::ostream& out, std::ostream& 
     robot.settings = file->settings;
     robot.source = "Script " + options.target;
     if (dir.empty()) dir = "out/" + fs::path(options.target).stem().string() + "-dossier";
+  }
+  if (!dir.empty())
+    if (auto checked = check_dossier_folder(dir, options.target); !checked) return fail(err, checked.diagnostics());
+  // one process at a time in a run folder
+  std::optional<runs::RunLock> lock;
+  if (run) {
+    auto locked = runs::RunLock::acquire(options.target);
+    if (!locked) return fail(err, locked.diagnostics());
+    lock.emplace(std::move(locked).value());
   }
   const auto media = media_plugin();
   if (!media) return fail(err, media.diagnostics());

@@ -178,7 +178,7 @@ class ReportBuilder {
 
   // the new bests one after the other, unless asked not to
   Done timelapse() {
-    if (!m_options.timelapse) return true;
+    if (!m_options.timelapse || m_run.bests().empty()) return true;
     auto movie = film_timelapse(m_f, m_stage);
     if (!movie) return movie.diagnostics();
     m_data.timelapse = *movie;

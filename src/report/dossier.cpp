@@ -15,7 +15,6 @@
 #include "runs/saved_robots.h"
 #include "sim/episode.h"
 #include "sim/gait.h"
-#include "sim/rigid_bodies.h"
 
 namespace adam::report {
 
@@ -23,8 +22,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// frames per second of the recording: 50 divides the physics rate at every dt the examples
-// use, and resolves footfalls to 20 ms; the movies resample it to their own rate
+// frames per second of the recording: 50 divides the physics rate of the default step
+// (0.005 s), and resolves footfalls to 20 ms; the movies resample it to their own rate
 constexpr double kRecordFps = 50.0;
 // px, each camera's movie and their composite. Encoding four H.264 streams is most of a
 // dossier's time (x264's trellis quantisation above all), hence less than the report's
@@ -40,8 +39,9 @@ std::uintmax_t folder_bytes(const std::string& dir) {
   return bytes;
 }
 
-DossierVerdict measured_verdict(const robot::Robot& robot, const sim::Settings& settings) {
-  const sim::Verification v = sim::verify(robot, settings);
+DossierVerdict measured_verdict(const robot::Robot& robot, const sim::Settings& settings,
+                                const std::vector<std::string>& paths) {
+  const sim::Verification v = sim::verify(robot, settings, &paths);
   DossierVerdict d;
   d.robust = v.robust;
   d.worst_ratio = v.worst_ratio;
@@ -53,7 +53,7 @@ DossierVerdict measured_verdict(const robot::Robot& robot, const sim::Settings& 
 
 // the three cameras' movies and their composite
 core::Result<bool> film(const DossierRobot& r, const sim::Trajectory& trajectory, const ReportStage& stage,
-                        DossierPage& page) {
+                        DossierPage& page, core::Diagnostics& notes) {
   const std::vector<std::pair<render::CameraMode, std::string>> cameras = {
       {render::CameraMode::chase, "chase camera"}, {render::CameraMode::side, "side camera"},
       {render::CameraMode::top, "top camera"}};
@@ -71,6 +71,8 @@ core::Result<bool> film(const DossierRobot& r, const sim::Trajectory& trajectory
   auto made = media::write_views(r.robot, trajectory, views, *composite, options);
   if (!made) return made.diagnostics();
   const auto name = [](const std::string& path) { return fs::path(path).filename().string(); };
+  for (const auto* m : {&made->composite, &made->movies[0], &made->movies[1], &made->movies[2]})
+    notes.insert(notes.end(), m->notes.begin(), m->notes.end());
   page.views = DossierMovie{name(made->composite.path), "the three cameras", kMovieWidth, kMovieHeight};
   for (std::size_t i = 0; i < cameras.size(); ++i)
     page.movies.push_back({name(made->movies[i].path), cameras[i].second, kMovieWidth, kMovieHeight});
@@ -99,9 +101,9 @@ core::Result<MadeDossier> make_dossier(const DossierRobot& r, const std::string&
   page.episode = sim::simulate(r.robot, r.settings, sim::Condition{}, &recording, &trajectory, &page.paths);
   page.gait = sim::gait_stats(trajectory);
   page.mass = trajectory.total_mass;
-  page.verdict = r.verdict ? *r.verdict : measured_verdict(r.robot, r.settings);
+  page.verdict = r.verdict ? *r.verdict : measured_verdict(r.robot, r.settings, page.paths);
 
-  if (auto filmed = film(r, trajectory, *stage, page); !filmed) return filmed.diagnostics();
+  if (auto filmed = film(r, trajectory, *stage, page, made.notes); !filmed) return filmed.diagnostics();
   if (auto replay = write_replay(stage->folder(), r.robot, trajectory); !replay) return replay.diagnostics();
   page.replay = "replay.html";
   page.gait_svg = "gait.svg";
@@ -116,11 +118,11 @@ core::Result<MadeDossier> make_dossier(const DossierRobot& r, const std::string&
   if (auto w = stage->write("trajectory.csv", runs::trajectory_csv(trajectory)); !w) return w.diagnostics();
   page.downloads = {{"robot.adam", "the script (robot.adam)"},
                     {"trajectory.csv", "the recorded episode (trajectory.csv, columns in docs/trajectory.md)"},
-                    {"views.mp4", "the composite movie (views.mp4)"}};
+                    {page.views->src, "the composite movie (" + page.views->src + ")"}};
   if (auto w = stage->write("style.css", std::string(template_text("style.css"))); !w) return w.diagnostics();
   if (auto w = stage->write("index.html", render_dossier_page(template_text("dossier.html"), page)); !w)
     return w.diagnostics();
-  made.distance = page.gait.distance;
+  made.distance = page.episode.distance;
   made.bytes = folder_bytes(stage->folder());
   auto index = stage->commit();
   if (!index) return index.diagnostics();

@@ -35,9 +35,12 @@ std::string fixed(double v, int decimals) { return core::format_fixed(v, decimal
 Data numbers(const DossierPage& p) {
   const sim::GaitStats& g = p.gait;
   Data out = list();
-  out.push_back(term("Distance", format_measure(g.distance, 3, "m") + " in " + fixed(g.seconds, 2) + " s"));
-  out.push_back(term("Mean speed", format_measure(g.mean_speed, 4, "m/s") + ", " +
-                                       fixed(g.body_lengths_per_second, 3) + " body lengths per second (body length " +
+  // distance and speed as the episode measures them (adam simulate's), the rest from the frames
+  const sim::EpisodeResult& e = p.episode;
+  out.push_back(term("Distance", format_measure(e.distance, 3, "m") + " in " + fixed(e.seconds, 2) + " s"));
+  out.push_back(term("Mean speed", format_measure(e.mean_speed, 4, "m/s") + ", " +
+                                       fixed(g.body_length > 0 ? e.mean_speed / g.body_length : 0.0, 3) +
+                                       " body lengths per second (body length " +
                                        format_measure(g.body_length, 3, "m") + ")"));
   out.push_back(term("Cost of transport", g.distance > 0 ? fixed(g.cost_of_transport, 3) +
                                                                " (positive mechanical work / (m g distance))"
@@ -65,8 +68,8 @@ Data headline(const DossierPage& p) {
     d.set("label", label);
     out.push_back(d);
   };
-  item(format_measure(p.gait.distance, 3, "m"), "distance");
-  item(fixed(p.gait.mean_speed, 3) + " m/s", "mean speed");
+  item(format_measure(p.episode.distance, 3, "m"), "distance");
+  item(fixed(p.episode.mean_speed, 3) + " m/s", "mean speed");
   item(p.gait.distance > 0 ? fixed(p.gait.cost_of_transport, 2) : std::string("—"), "cost of transport");
   item(std::to_string(p.paths.size()), "modules");
   if (p.verdict) item(p.verdict->robust ? "robust" : "fragile", "verdict");

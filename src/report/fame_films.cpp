@@ -43,7 +43,6 @@ core::Result<FameFilms> film_fame(const runs::RunFolder& folder, const std::vect
   auto race = media::write_race(entries, *path, options);
   if (!race) return race.diagnostics();
   films.race = std::filesystem::path(race->path).filename().string();
-  films.race_seconds = race->seconds;
   films.notes.insert(films.notes.end(), race->notes.begin(), race->notes.end());
   return films;
 }

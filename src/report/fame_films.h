@@ -15,7 +15,6 @@ namespace adam::report {
 struct FameFilms {
   std::vector<std::string> dossiers;  ///< (per robot) index.html relative to the report
   std::string race;                   ///< the race movie relative to the report
-  double race_seconds = 0.0;          ///< s, its length
   core::Diagnostics notes;
 };
 

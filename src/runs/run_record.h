@@ -42,7 +42,7 @@ struct FameVerdict {
 /// sim::verify of the run's robot of `rank` under the run's settings.
 FameVerdict verify_fame(const evo::Individual& individual, int rank, const sim::Settings& settings);
 
-/// verify_fame of the run's hall of fame (its kHallOfFame best), best first; empty when
+/// verify_fame of the run's hall of fame (its kHallOfFame best), best first; nullopt when
 /// an interrupt (core/interrupt.h) stopped it.
 std::optional<std::vector<FameVerdict>> verify_hall_of_fame(const evo::Evolution& run, const sim::Settings& settings);
 

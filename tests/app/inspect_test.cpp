@@ -143,5 +143,25 @@ TEST_F(Inspect, BadRequestsSayWhatIsWrong) {
   EXPECT_FALSE(fs::exists(dir + "/d"));
 }
 
+TEST_F(Inspect, OutNeverReplacesAnInputOrAFolderThatIsNoDossier) {
+  const std::string script = dir + "/robot.adam";
+  fs::copy_file(kCaterpillar, script);
+  const auto onto_script = testing::run_cli({"inspect", script, "--config", config, "--out", script});
+  EXPECT_EQ(onto_script.code, 1);
+  EXPECT_NE(onto_script.err.find("which the dossier would replace"), std::string::npos) << onto_script.err;
+  const auto around_script = testing::run_cli({"inspect", script, "--config", config, "--out", dir});
+  EXPECT_EQ(around_script.code, 1);
+  EXPECT_EQ(read_file(script), read_file(kCaterpillar));
+  fs::create_directories(dir + "/papers");
+  std::ofstream(dir + "/papers/notes.txt") << "keep me\n";
+  const auto onto_folder = testing::run_cli({"inspect", script, "--config", config, "--out", dir + "/papers"});
+  EXPECT_EQ(onto_folder.code, 1);
+  EXPECT_NE(onto_folder.err.find("is not a dossier"), std::string::npos) << onto_folder.err;
+  EXPECT_TRUE(fs::exists(dir + "/papers/notes.txt"));
+  // an earlier dossier is replaced
+  ASSERT_EQ(testing::run_cli({"inspect", script, "--config", config, "--out", dir + "/d"}).code, 0);
+  EXPECT_EQ(testing::run_cli({"inspect", script, "--config", config, "--out", dir + "/d"}).code, 0);
+}
+
 }  // namespace
 }  // namespace adam::app
