@@ -18,11 +18,11 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// reports, once the page has loaded and the video has data (or failed, or 8 s passed),
+// reports, once the page has loaded and the best robot's video has data (or failed, or 8 s passed),
 // what the browser made of them
 const char* const kProbe = R"(<script>
 (function () {
-  var video = document.querySelector('video');
+  var video = document.querySelector('#best video');
   var loaded = false, done = false, failed = false;
   function finish() {
     if (done) return;
