@@ -18,8 +18,7 @@ std::string executable_directory() {
   return ec ? std::string() : exe.parent_path().string();
 }
 
-Result<const void*> open_plugin_table(const char* file, const char* entry, int mode, std::size_t table_size,
-                                      const std::string& needed_for) {
+Result<PluginEntry> find_plugin_entry(const char* file, const char* entry, int mode, const std::string& needed_for) {
   const std::string dir = executable_directory();
   if (dir.empty())
     return error_at(file, 0, 0, "cannot find the folder of the running program (/proc/self/exe), where " +
@@ -36,13 +35,15 @@ Result<const void*> open_plugin_table(const char* file, const char* entry, int m
   }
   void* symbol = ::dlsym(handle, entry);
   if (!symbol) return error_at(path, 0, 0, "not a library of adam: it has no function " + std::string(entry));
-  const void* table = reinterpret_cast<const void* (*)()>(symbol)();
-  const auto* header = static_cast<const PluginHeader*>(table);
-  const std::string_view version = header && header->version ? header->version : "";
-  if (!header || header->size != table_size || version != core::version())
-    return error_at(path, 0, 0, "is from another build of adam (version '" + std::string(version) +
-                                    "'; this adam is " + core::version() + "): rebuild adam");
-  return table;
+  return PluginEntry{symbol, path};
+}
+
+Result<bool> check_plugin_table(const std::string& path, std::size_t size, std::size_t expected, const char* version) {
+  const std::string_view v = version ? version : "";
+  if (size != expected || v != core::version())
+    return error_at(path, 0, 0, "is from another build of adam (version '" + std::string(v) + "'; this adam is " +
+                                    core::version() + "): rebuild adam");
+  return true;
 }
 
 }  // namespace adam::core

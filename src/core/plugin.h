@@ -14,24 +14,30 @@ namespace adam::core {
 /// The folder of the running executable (where its libraries lie); empty if unknown.
 std::string executable_directory();
 
-/// What every table starts with.
-struct PluginHeader {
-  std::size_t size = 0;           ///< bytes of the whole table
-  const char* version = nullptr;  ///< core::version() of the library
+/// A library's entry point, found: the library is open (and stays open).
+struct PluginEntry {
+  void* function = nullptr;  ///< the entry point, to be called as the table's own type
+  std::string path;          ///< the library's file
 };
 
-/// Opens `file` beside the executable with dlopen (RTLD_LAZY | `mode`), calls `entry` and
-/// checks the table's size (`table_size`) and version; `needed_for` ends the message of
-/// a missing library ("to run under MPI"). The library stays open.
-Result<const void*> open_plugin_table(const char* file, const char* entry, int mode, std::size_t table_size,
-                                      const std::string& needed_for);
+/// Opens `file` beside the executable with dlopen (RTLD_LAZY | `mode`) and finds `entry`;
+/// `needed_for` ends the message of a missing library ("to run under MPI").
+Result<PluginEntry> find_plugin_entry(const char* file, const char* entry, int mode, const std::string& needed_for);
 
-/// The same, typed: `Table` starts with the fields of PluginHeader.
+/// Whether a table of `size` bytes and `version` (null: no table) is of this build, which
+/// expects `expected` bytes and core::version().
+Result<bool> check_plugin_table(const std::string& path, std::size_t size, std::size_t expected, const char* version);
+
+/// The table of `file`'s `entry`; `Table` starts with its size and the library's version.
+/// The entry point is called as a function returning `const Table*`, its declared type.
 template <class Table>
 Result<const Table*> open_plugin(const char* file, const char* entry, int mode, const std::string& needed_for) {
-  auto table = open_plugin_table(file, entry, mode, sizeof(Table), needed_for);
-  if (!table) return table.diagnostics();
-  return static_cast<const Table*>(*table);
+  auto found = find_plugin_entry(file, entry, mode, needed_for);
+  if (!found) return found.diagnostics();
+  const Table* table = reinterpret_cast<const Table* (*)()>(found->function)();
+  auto ok = check_plugin_table(found->path, table ? table->size : 0, sizeof(Table), table ? table->version : nullptr);
+  if (!ok) return ok.diagnostics();
+  return table;
 }
 
 }  // namespace adam::core
