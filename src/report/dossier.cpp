@@ -35,7 +35,8 @@ std::uintmax_t folder_bytes(const std::string& dir) {
   std::uintmax_t bytes = 0;
   std::error_code ec;
   for (const auto& e : fs::recursive_directory_iterator(dir, ec))
-    if (e.is_regular_file(ec)) bytes += e.file_size(ec);
+    if (e.is_regular_file(ec))
+      if (const auto size = e.file_size(ec); !ec) bytes += size;
   return bytes;
 }
 
@@ -123,6 +124,7 @@ core::Result<MadeDossier> make_dossier(const DossierRobot& r, const std::string&
   if (auto w = stage->write("index.html", render_dossier_page(template_text("dossier.html"), page)); !w)
     return w.diagnostics();
   made.distance = page.episode.distance;
+  made.trajectory = std::move(trajectory);
   made.bytes = folder_bytes(stage->folder());
   auto index = stage->commit();
   if (!index) return index.diagnostics();

@@ -14,6 +14,7 @@
 #include "report/dossier_page.h"
 #include "robot/robot.h"
 #include "sim/settings.h"
+#include "sim/trajectory.h"
 
 namespace adam::report {
 
@@ -32,6 +33,7 @@ struct MadeDossier {
   double distance = 0.0;    ///< m, in the new episode
   std::uintmax_t bytes = 0; ///< the folder's size
   core::Diagnostics notes;  ///< warnings, e.g. that VP9 replaced H.264
+  sim::Trajectory trajectory;  ///< the episode it recorded, for other films of the same robot
 };
 
 /// Writes the dossier of `robot` into `dir` (made if missing, replaced if there).

@@ -6,7 +6,6 @@
 #include "core/numbers.h"
 #include "media/race.h"
 #include "report/dossier_subject.h"
-#include "sim/episode.h"
 
 namespace adam::report {
 
@@ -30,10 +29,8 @@ core::Result<FameFilms> film_fame(const runs::RunFolder& folder, const std::vect
     films.notes.insert(films.notes.end(), made->notes.begin(), made->notes.end());
     films.dossiers.push_back(relative + "/index.html");
 
-    media::RaceEntry entry{member->robot, {}, "robot " + std::to_string(member->id)};
-    const sim::Recording recording{kRaceFps};
-    sim::simulate(member->robot, folder.config.simulation, &recording, &entry.trajectory);
-    entries.push_back(std::move(entry));
+    // the race replays the dossier's episode (the movie resamples it to its own rate)
+    entries.push_back({member->robot, std::move(made->trajectory), "robot " + std::to_string(member->id)});
   }
   if (entries.empty()) return films;
   auto path = stage.path("race.mp4");

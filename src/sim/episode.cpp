@@ -131,7 +131,7 @@ EpisodeResult simulate(const robot::Robot& robot, const Settings& nominal, const
   const long stride = recording ? frame_stride(record->fps, settings.dt) : 1;
   if (recording) {
     *trajectory = Trajectory{};
-    trajectory->fps = 1.0 / (static_cast<double>(stride) * settings.dt);
+    trajectory->fps = recorded_fps(record->fps, settings.dt);
     trajectory->settle = settings.settle;
     trajectory->edge = settings.cube_size;
     trajectory->dt = settings.dt;
