@@ -16,6 +16,7 @@
 #include "runs/evaluation_farm.h"
 #include "runs/experiment_folder.h"
 #include "runs/experiment_runner.h"
+#include "runs/run_lock.h"
 #include "runs/run_files.h"
 
 namespace adam::app {
@@ -119,12 +120,16 @@ int run_experiment(const ExperimentOptions& options, std::ostream& out, std::ost
   if (const int code = run_all(runner, farm, options, err); code != kExitOk) return code;
   farm.done();  // the other ranks are not needed for the reports
 
-  // each run's report (the summary's gallery links to them), then the summary
+  // each run's report (the summary's gallery links to them), then the summary. A run's
+  // report leaves out the timelapse and the hall of fame's dossiers and race: they would
+  // cost more than the evolution of a small run; `adam report RUN` makes the whole one.
   if (!options.no_report)
     for (const auto& job : runner.jobs()) {
       std::error_code ec;
       if (fs::exists(job.dir + "/" + runs::kReportDir + "/index.html", ec)) continue;
-      if (const int code = run_report({job.dir}, out, err); code != kExitOk) return code;
+      auto lock = runs::RunLock::acquire(job.dir);
+      if (!lock) return fail(err, lock.diagnostics());
+      if (const int code = write_report(job.dir, out, err, false, false); code != kExitOk) return code;
     }
   if (const int code = run_summary({{dir}, dir + "/" + runs::kSummaryDir}, out, err); code != kExitOk) return code;
   out << "experiment folder: " << dir << "\n";

@@ -13,7 +13,7 @@
 
 namespace adam::app {
 
-int write_report(const std::string& dir, std::ostream& out, std::ostream& err, bool timelapse) {
+int write_report(const std::string& dir, std::ostream& out, std::ostream& err, bool timelapse, bool dossiers) {
   const auto start = std::chrono::steady_clock::now();
   const auto media = media_plugin();
   if (!media) {
@@ -21,7 +21,7 @@ int write_report(const std::string& dir, std::ostream& out, std::ostream& err, b
         << " is as it was\n";
     return kExitInvalid;
   }
-  const auto made = (*media)->make_report(dir, report::ReportOptions{timelapse});
+  const auto made = (*media)->make_report(dir, report::ReportOptions{timelapse, dossiers});
   if (!made) {
     err << core::format_all(made.diagnostics()) << "adam: no report was written; the run folder " << dir
         << " is as it was (try again with: adam report " << dir << ")\n";
@@ -41,7 +41,7 @@ int run_report(const ReportOptions& options, std::ostream& out, std::ostream& er
     // one process at a time in a run folder
     auto lock = runs::RunLock::acquire(options.run_dir);
     if (!lock) return fail(err, lock.diagnostics());
-    return write_report(options.run_dir, out, err, !options.no_timelapse);
+    return write_report(options.run_dir, out, err, !options.no_timelapse, !options.no_dossiers);
   }
   return write_report(options.run_dir, out, err);  // says that it is no run folder
 }

@@ -126,11 +126,14 @@ int run_race(const RaceOptions& options, std::ostream& out, std::ostream& err);
 struct ReportOptions {
   std::string run_dir;        ///< a run folder of `adam evolve`
   bool no_timelapse = false;  ///< leave out the movie of the new bests (timelapse.mp4)
+  bool no_dossiers = false;   ///< leave out the hall of fame's dossiers and race
 };
 /// Writes RUN_DIR/report/index.html and its files, holding the run folder's lock.
 int run_report(const ReportOptions& options, std::ostream& out, std::ostream& err);
 /// The same without the lock, for `adam evolve`, which holds it, at the end of a run.
-int write_report(const std::string& dir, std::ostream& out, std::ostream& err, bool timelapse = true);
+/// `timelapse` and `dossiers` as in report::ReportOptions (an experiment's runs leave both out).
+int write_report(const std::string& dir, std::ostream& out, std::ostream& err, bool timelapse = true,
+                 bool dossiers = true);
 
 struct ExportOptions {
   std::string robot;

@@ -162,8 +162,9 @@ class ReportBuilder {
     return true;
   }
 
-  // a dossier for each robot of the hall of fame shown, and their race
+  // a dossier for each robot of the hall of fame shown, and their race, unless asked not to
   Done films() {
+    if (!m_options.dossiers) return true;
     auto films = film_fame(m_f, m_run.top(kFameShown), m_stage);
     if (!films) return films.diagnostics();
     for (std::size_t i = 0; i < m_data.hall_of_fame.size() && i < films->dossiers.size(); ++i) {

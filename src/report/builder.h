@@ -18,6 +18,7 @@ struct MadeReport {
 
 struct ReportOptions {
   bool timelapse = true;  ///< film the new bests one after the other (timelapse.mp4)
+  bool dossiers = true;   ///< a dossier of each robot of the hall of fame shown, and their race (race.mp4)
 };
 
 /// Writes RUN_DIR/report/; on failure the previous report (or none) is left in place.

@@ -1,5 +1,6 @@
 #include "runs/experiment_runner.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <map>
 #include <stdexcept>
@@ -8,6 +9,7 @@
 #include "core/numbers.h"
 #include "runs/experiment_folder.h"
 #include "runs/run_files.h"
+#include "runs/run_record.h"
 #include "runs/run_session.h"
 
 namespace adam::runs {
@@ -141,11 +143,20 @@ core::Result<bool> ExperimentRunner::open(const ExperimentJob& job, evo::Evaluat
 }
 
 core::Result<bool> ExperimentRunner::finish(Going& g, ExperimentListener& listener) {
+  // the hall of fame verified as `adam evolve` does, so that the summary shows whose
+  // distances belong to the robots; interrupted, the run stays ended but for its last
+  // files, and a resumed experiment verifies it again
+  auto verdicts = verify_hall_of_fame(g.session.evolution(), g.session.config().simulation);
+  if (!verdicts) return false;
+  const auto robust = std::count_if(verdicts->begin(), verdicts->end(), [](const auto& v) { return v.robust; });
+  const std::size_t verified = verdicts->size();
+  g.session.set_hall_of_fame(std::move(verdicts).value());
   if (auto f = g.session.finish(); !f) return f;
   ++m_complete;
   m_done_evaluations += g.session.evolution().state().evaluations;
   listener.say("done " + g.job->label + ": best " + core::format_fixed(g.session.evolution().best().fitness, 3) +
-               " m (" + std::to_string(m_complete) + " of " + std::to_string(m_jobs.size()) + " runs)");
+               " m, " + std::to_string(robust) + " of " + std::to_string(verified) + " of its hall of fame robust (" +
+               std::to_string(m_complete) + " of " + std::to_string(m_jobs.size()) + " runs)");
   return true;
 }
 
@@ -161,7 +172,8 @@ core::Result<bool> ExperimentRunner::fill(const std::vector<const ExperimentJob*
     if (going.size() == before) continue;
     going.back().session.set_workers(workers);
     if (going.back().session.evolution().finished()) {  // ended but for its last files
-      if (auto f = finish(going.back(), listener); !f) return f;
+      auto f = finish(going.back(), listener);
+      if (!f || !*f) return f;  // an error, or interrupted
       going.pop_back();
       continue;
     }
@@ -177,6 +189,7 @@ core::Result<ExperimentRunner::End> ExperimentRunner::run_group(const std::vecto
   std::size_t next = 0;
   std::vector<Going> going;
   if (auto f = fill(group, next, going, evaluator, workers, listener); !f) return f.diagnostics();
+  if (core::interrupted()) return End::interrupted;
   while (!going.empty()) {
     // 1. one round: every run's next batch, evaluated as one
     std::vector<std::vector<robot::Robot>> batches;
@@ -200,7 +213,9 @@ core::Result<ExperimentRunner::End> ExperimentRunner::run_group(const std::vecto
         ++g;
         continue;
       }
-      if (auto f = finish(*g, listener); !f) return f.diagnostics();
+      auto f = finish(*g, listener);
+      if (!f) return f.diagnostics();
+      if (!*f) break;  // interrupted while verifying: the check below ends the group
       g = going.erase(g);
     }
     if (core::interrupted()) {
@@ -209,6 +224,7 @@ core::Result<ExperimentRunner::End> ExperimentRunner::run_group(const std::vecto
     }
     if (auto f = fill(group, next, going, evaluator, workers, listener); !f) return f.diagnostics();
     show(going, listener);
+    if (core::interrupted()) return End::interrupted;
   }
   return End::done;
 }

@@ -76,6 +76,7 @@ class ExperimentRunner {
   struct Going;
   core::Result<bool> open(const ExperimentJob& job, evo::Evaluator& evaluator, std::vector<Going>& going,
                           ExperimentListener& listener);
+  /// Verifies the run's hall of fame and writes its last files; false if interrupted first.
   core::Result<bool> finish(Going& g, ExperimentListener& listener);
   core::Result<bool> fill(const std::vector<const ExperimentJob*>& group, std::size_t& next, std::vector<Going>& going,
                           evo::Evaluator& evaluator, int workers, ExperimentListener& listener);

@@ -102,6 +102,11 @@ TEST_F(Experiment, EveryRunIsTheOrdinaryRunOfItsConfig) {
         << read_file(tmp / "alone.log");
     EXPECT_EQ(differences(comparable_files(dir), comparable_files(alone)), "");
     const auto j = nlohmann::json::parse(read_file(dir + "/run.json"));
+    // its hall of fame verified as adam evolve verifies it: the same robots, the same verdicts
+    const auto alone_json = nlohmann::json::parse(read_file(alone + "/run.json"));
+    ASSERT_TRUE(j.contains("hall_of_fame"));
+    EXPECT_EQ(j["hall_of_fame"].size(), 4u) << "every robot of a population of 4";
+    EXPECT_EQ(j["hall_of_fame"], alone_json["hall_of_fame"]);
     EXPECT_EQ(j["workers"].get<int>(), 3);
     EXPECT_TRUE(j["finished"].get<bool>());
     const bool slippery = std::string(run).find("slippery") != std::string::npos;
@@ -202,6 +207,22 @@ TEST_F(Experiment, AnInterruptSavesEveryRunAndSaysHowToResume) {
                       "/experiment.toml gives this run another: it is not this experiment's run"),
             std::string::npos)
       << read_file(tmp / "resume.log");
+}
+
+// a run's report in an experiment: its best robot's movie, no films of its hall of fame
+TEST_F(Experiment, EachRunGetsAReportWithoutTheHallOfFamesFilms) {
+  write_file(tmp / "one.toml", "name = \"one\"\nseeds = 1\nbase = \"base.toml\"\n[[variant]]\nname = \"only\"\n");
+  ASSERT_EQ(run_adam({"experiment", tmp / "one.toml", "--out", tmp / "one", "--quiet"}, tmp / "one.log"), 0)
+      << read_file(tmp / "one.log");
+  const std::string report = tmp / "one/runs/only/seed-1/report";
+  EXPECT_TRUE(fs::exists(report + "/index.html"));
+  EXPECT_TRUE(fs::exists(report + "/best.mp4"));
+  EXPECT_FALSE(fs::exists(report + "/dossiers"));
+  EXPECT_FALSE(fs::exists(report + "/race.mp4"));
+  EXPECT_FALSE(fs::exists(report + "/timelapse.mp4"));
+  // the summary shows the winner's verdict from its run's record
+  const std::string csv = read_file(tmp / "one/summary/summary.csv");
+  EXPECT_TRUE(csv.find("robust") != std::string::npos || csv.find("fragile") != std::string::npos) << csv;
 }
 
 }  // namespace

@@ -256,5 +256,22 @@ TEST_F(ReportRun, NoTimelapseLeavesItOut) {
   fs::remove_all(fs::path(copy).parent_path());
 }
 
+// what an experiment's runs get: the report without the hall of fame's films
+TEST_F(ReportRun, NoDossiersLeavesOutTheDossiersAndTheRace) {
+  char tmpl[] = "/tmp/adam_no_dossiers_XXXXXX";
+  const std::string copy = std::string(mkdtemp(tmpl)) + "/run";
+  fs::copy(dir, copy, fs::copy_options::recursive);
+  fs::remove_all(copy + "/report");
+  std::ostringstream out, err;
+  ASSERT_EQ(run_report({copy, true, true}, out, err), kExitOk) << err.str();
+  EXPECT_FALSE(fs::exists(copy + "/report/dossiers"));
+  EXPECT_FALSE(fs::exists(copy + "/report/race.mp4"));
+  EXPECT_TRUE(fs::exists(copy + "/report/best.mp4"));
+  const XmlDocument page(read_file(copy + "/report/index.html"));
+  EXPECT_EQ(page.count("//a[contains(@href, 'dossiers/')]"), 0u);
+  EXPECT_GE(page.count("//section[@id='fame']//img"), 1u) << "the hall of fame is still shown, as stills";
+  fs::remove_all(fs::path(copy).parent_path());
+}
+
 }  // namespace
 }  // namespace adam::app
