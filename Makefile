@@ -20,6 +20,10 @@ TEST_PACKAGES := $(PACKAGES) chromium clang-14 libclang-rt-14-dev
 # the exports are read back by MuJoCo and by check_urdf
 TEST_PACKAGES += libmujoco-dev liburdfdom-tools
 
+# OpenCV films H.264 through GStreamer's x264enc and mp4mux (src/video/video_writer.h)
+PACKAGES      += gstreamer1.0-plugins-good gstreamer1.0-plugins-ugly
+TEST_PACKAGES += gstreamer1.0-plugins-good gstreamer1.0-plugins-ugly
+
 # the tests read reports back with libxml2, and every build configures the tests
 PACKAGES      += libxml2-dev
 TEST_PACKAGES += libxml2-dev

@@ -67,7 +67,7 @@ set(ADAM_TEST_LIBS adam_app adam_media ${OpenCV_LIBS})
 adam_test(app_tests app/cli_test.cpp app/examples_test.cpp app/simulate_test.cpp
   app/fuzz_replay_test.cpp fuzz/checks.cpp layering_test.cpp docs_test.cpp
   app/render_command_test.cpp app/evolve_test.cpp app/mpi_test.cpp app/faults_test.cpp app/hardening_test.cpp
-  app/startup_test.cpp app/verify_test.cpp app/race_command_test.cpp)
+  app/startup_test.cpp app/verify_test.cpp app/race_command_test.cpp app/movie_encoder_test.cpp)
 add_dependencies(app_tests adam adam_with_faults adam_test_plugins)
 
 set(ADAM_TEST_LIBS adam_sim adam_script)

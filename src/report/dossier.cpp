@@ -25,11 +25,12 @@ namespace fs = std::filesystem;
 // frames per second of the recording: 50 divides the physics rate of the default step
 // (0.005 s), and resolves footfalls to 20 ms; the movies resample it to their own rate
 constexpr double kRecordFps = 50.0;
-// px, each camera's movie and their composite. Encoding four H.264 streams is most of a
-// dossier's time (x264's trellis quantisation above all), hence less than the report's
-// 640x480.
+// px, each camera's movie and their composite: drawing three cameras and encoding four
+// H.264 streams is most of a dossier's time, hence less than the report's 640x480
 constexpr int kMovieWidth = 480;
 constexpr int kMovieHeight = 360;
+// the movies' rate: half the recording's, so that each movie frame is a recorded one
+constexpr double kMovieFps = kRecordFps / 2;
 
 std::uintmax_t folder_bytes(const std::string& dir) {
   std::uintmax_t bytes = 0;
@@ -69,6 +70,7 @@ core::Result<bool> film(const DossierRobot& r, const sim::Trajectory& trajectory
   media::MovieOptions options;
   options.width = kMovieWidth;
   options.height = kMovieHeight;
+  options.fps = kMovieFps;
   auto made = media::write_views(r.robot, trajectory, views, *composite, options);
   if (!made) return made.diagnostics();
   const auto name = [](const std::string& path) { return fs::path(path).filename().string(); };

@@ -155,7 +155,7 @@ core::Result<bool> ExperimentRunner::finish(Going& g, ExperimentListener& listen
   ++m_complete;
   m_done_evaluations += g.session.evolution().state().evaluations;
   listener.say("done " + g.job->label + ": best " + core::format_fixed(g.session.evolution().best().fitness, 3) +
-               " m, " + std::to_string(robust) + " of " + std::to_string(verified) + " of its hall of fame robust (" +
+               " m, hall of fame " + std::to_string(robust) + "/" + std::to_string(verified) + " robust (" +
                std::to_string(m_complete) + " of " + std::to_string(m_jobs.size()) + " runs)");
   return true;
 }

@@ -13,6 +13,7 @@
 #include <thread>
 #include <cstdio>
 #include <cstring>
+#include <opencv2/core/utils/logger.hpp>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
 
@@ -52,6 +53,36 @@ std::string temp_name(const std::string& path, const std::string& extension) {
 int fourcc_of(const Codec& codec) {
   const std::string& c = codec.fourcc;
   return cv::VideoWriter::fourcc(c[0], c[1], c[2], c[3]);
+}
+
+// a value in a GStreamer pipeline description: quoted, with its quotes and backslashes escaped
+std::string pipeline_quoted(const std::string& text) {
+  std::string out = "\"";
+  for (const char c : text) {
+    if (c == '"' || c == '\\') out += '\\';
+    out += c;
+  }
+  return out + "\"";
+}
+
+// H.264 through OpenCV's GStreamer backend: x264's veryfast preset at constant quality
+// 23 (x264's default quality). OpenCV's FFmpeg backend opens x264 at its slow default
+// preset with a bit rate of 1.5 bits per pixel and passes it no options (OpenCV 4.6 reads
+// OPENCV_FFMPEG_WRITER_OPTIONS only to choose hardware acceleration), and more than half
+// of x264's time then goes to trellis quantisation. The pipeline needs the
+// x264enc and mp4mux elements (gstreamer1.0-plugins-ugly and -good); without them the
+// FFmpeg backend writes the same format.
+bool open_h264_gstreamer(cv::VideoWriter& writer, const std::string& temp, const VideoDef& def) {
+  const std::string pipeline =
+      "appsrc ! videoconvert ! video/x-raw,format=I420 ! x264enc speed-preset=veryfast pass=qual quantizer=23 "
+      "! video/x-h264,profile=high ! mp4mux ! filesink location=" +
+      pipeline_quoted(temp);
+  // a pipeline that cannot be built is an expected outcome here, not a message for the user
+  const auto level = cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_SILENT);
+  const bool opened =
+      writer.open(pipeline, cv::CAP_GSTREAMER, 0, def.fps, cv::Size(def.width, def.height), true) && writer.isOpened();
+  cv::utils::logging::setLogLevel(level);
+  return opened;
 }
 
 }  // namespace
@@ -166,8 +197,10 @@ core::Result<VideoWriter> VideoWriter::open(const std::string& path, const Video
     const int fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
     if (fd < 0) return error(target, std::string("cannot create the movie: ") + std::strerror(errno));
     ::close(fd);
-    if (impl->writer.open(temp, cv::CAP_FFMPEG, fourcc_of(codec), def.fps, cv::Size(def.width, def.height), true) &&
-        impl->writer.isOpened()) {
+    const bool is_h264 = codec.fourcc == h264().fourcc && codec.extension == ".mp4";
+    if ((is_h264 && open_h264_gstreamer(impl->writer, temp, def)) ||
+        (impl->writer.open(temp, cv::CAP_FFMPEG, fourcc_of(codec), def.fps, cv::Size(def.width, def.height), true) &&
+         impl->writer.isOpened())) {
       impl->codec = codec;
       impl->path = target;
       impl->temp = temp;

@@ -1,6 +1,7 @@
 #pragma once
-// Movies from RGB frames, through OpenCV's FFmpeg backend: H.264 in .mp4, which every
-// browser plays, or VP9 in .webm when H.264 cannot be opened. The file is written under
+// Movies from RGB frames, through OpenCV: H.264 in .mp4, which every browser plays (by
+// OpenCV's GStreamer backend, which lets x264 run at a fast preset, or else by its FFmpeg
+// backend), or VP9 in .webm (FFmpeg) when H.264 cannot be opened. The file is written under
 // a temporary name next to the target and renamed only by finish(), so a failed or
 // abandoned movie leaves no partial file behind.
 // NOTE: frames are encoded on a thread of the writer's own, so that the caller can draw

@@ -11,6 +11,7 @@
 #include "support/chromium.h"
 #include "support/cli_run.h"
 #include "support/mp4_boxes.h"
+#include "support/video_probe.h"
 #include "support/report_run.h"
 #include "support/xml_check.h"
 
@@ -57,6 +58,12 @@ void expect_self_contained(const std::string& folder) {
     const std::string boxes = testing::box_types(testing::mp4_top_level_boxes(folder + "/" + movie));
     ASSERT_NE(boxes.find("moov"), std::string::npos) << movie << ": " << boxes;
     EXPECT_LT(boxes.find("moov"), boxes.find("mdat")) << movie << ": " << boxes;
+    // 480x360 at 25 fps: every second frame of the 50 fps recording
+    const auto info = testing::probe_movie(folder + "/" + movie);
+    ASSERT_TRUE(info.opened) << movie;
+    EXPECT_EQ(info.width, 480) << movie;
+    EXPECT_EQ(info.height, 360) << movie;
+    EXPECT_NEAR(info.fps, 25.0, 0.01) << movie;
   }
 }
 

@@ -4,6 +4,7 @@ extern "C" {
 #include <libavformat/avformat.h>
 #include <libavutil/dict.h>
 #include <libavutil/error.h>
+#include <libavutil/log.h>
 }
 
 namespace adam::video::detail {
@@ -44,6 +45,8 @@ struct Options {
 }  // namespace
 
 std::string remux_faststart(const std::string& in, const std::string& out) {
+  // errors come back as messages; libavformat's own lines (its second pass) stay quiet
+  av_log_set_level(AV_LOG_QUIET);
   Input input;
   if (const int e = avformat_open_input(&input.context, in.c_str(), nullptr, nullptr); e < 0)
     return "cannot read the encoded movie back: " + describe(e);
