@@ -22,6 +22,7 @@
 #include "runs/run_files.h"
 #include "runs/run_folder.h"
 #include "runs/saved_robots.h"
+#include "runs/sim_evaluator.h"
 
 namespace adam::report {
 
@@ -92,11 +93,16 @@ class ReportBuilder {
     b.episode = film->episode;
     m_movie_seconds = static_cast<double>(film->trajectory.frames.size()) / film->trajectory.fps;
     m_notes = film->notes;
-    if (film->episode.fitness != best.fitness)
+    // the run scored the robot by the least distance of its robust evaluation's episodes,
+    // of which the movie is the first (the nominal one): scored again the same way, it
+    // must get the same fitness
+    const int episodes = m_run.config().robust_evaluations;
+    const double again =
+        episodes <= 1 ? film->episode.fitness : runs::sim_evaluator(m_f.config.simulation, episodes)(best.robot).fitness;
+    if (again != best.fitness)
       m_notes.push_back({core::Severity::warning, m_f.dir, 0, 0,
-                         "the new simulation of robot " + std::to_string(best.id) + " covered " +
-                             core::format_double(film->episode.fitness) + " m, the run measured " +
-                             core::format_double(best.fitness) + " m"});
+                         "robot " + std::to_string(best.id) + " scored again: " + core::format_double(again) +
+                             " m; the run measured " + core::format_double(best.fitness) + " m"});
     if (auto p = plot("path", com_path_plot(film->trajectory), "Top-down path of the best robot's centre of mass",
                       b.path_plot);
         !p)

@@ -1,5 +1,5 @@
-# the only OpenCV, libavformat and libpng user: movies through OpenCV's FFmpeg backend (and
-# libavformat to put an MP4's index first), stills through libpng
+# the only OpenCV, libavformat and libpng user: movies through OpenCV's GStreamer or FFmpeg
+# backend (and libavformat to put an MP4's index first), stills through libpng
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc videoio)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LIBAV REQUIRED IMPORTED_TARGET GLOBAL libavformat libavcodec libavutil)

@@ -48,6 +48,9 @@ TEST_F(ReportRun, EvolveWritesTheReportWhenTheRunEnds) {
       << testing::report_run_log();
   EXPECT_FALSE(fs::exists(dir + "/.report-partial"));
   EXPECT_FALSE(fs::exists(dir + "/.report-old"));
+  // the best robot scored again as the run scored it (the least of its robust episodes)
+  // gets the fitness the run measured, so the report warns of nothing
+  EXPECT_EQ(testing::report_run_log().find("warning"), std::string::npos) << testing::report_run_log();
 }
 
 TEST_F(ReportRun, EveryLocalLinkExistsAndNothingIsRemote) {
