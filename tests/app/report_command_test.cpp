@@ -31,8 +31,21 @@ class ReportRun : public ::testing::Test {
     html = read_file(report + "/index.html");
     record = nlohmann::json::parse(read_file(dir + "/run.json"));
   }
+  void TearDown() override {
+    for (const auto& c : copies) fs::remove_all(c);
+  }
+  // a copy of the run without its report, in a folder of its own that TearDown removes
+  std::string copy_without_report() {
+    char tmpl[] = "/tmp/adam_report_copy_XXXXXX";
+    copies.push_back(mkdtemp(tmpl));
+    const std::string copy = copies.back() + "/run";
+    fs::copy(dir, copy, fs::copy_options::recursive);
+    fs::remove_all(copy + "/report");
+    return copy;
+  }
   std::string dir, report, html;
   nlohmann::json record;
+  std::vector<std::string> copies;
 };
 
 // every src, href and poster of the page, and any url(...) of the stylesheet
@@ -247,24 +260,17 @@ TEST_F(ReportCommand, AFolderThatIsNotARunFails) {
 }
 
 TEST_F(ReportRun, NoTimelapseLeavesItOut) {
-  char tmpl[] = "/tmp/adam_no_timelapse_XXXXXX";
-  const std::string copy = std::string(mkdtemp(tmpl)) + "/run";
-  fs::copy(dir, copy, fs::copy_options::recursive);
-  fs::remove_all(copy + "/report");
+  const std::string copy = copy_without_report();
   std::ostringstream out, err;
   ASSERT_EQ(run_report({copy, true}, out, err), kExitOk) << err.str();
   EXPECT_FALSE(fs::exists(copy + "/report/timelapse.mp4"));
   EXPECT_TRUE(fs::exists(copy + "/report/race.mp4"));
   EXPECT_EQ(XmlDocument(read_file(copy + "/report/index.html")).count("//section[@id='progress']//video"), 0u);
-  fs::remove_all(fs::path(copy).parent_path());
 }
 
 // what an experiment's runs get: the report without the hall of fame's films
 TEST_F(ReportRun, NoDossiersLeavesOutTheDossiersAndTheRace) {
-  char tmpl[] = "/tmp/adam_no_dossiers_XXXXXX";
-  const std::string copy = std::string(mkdtemp(tmpl)) + "/run";
-  fs::copy(dir, copy, fs::copy_options::recursive);
-  fs::remove_all(copy + "/report");
+  const std::string copy = copy_without_report();
   std::ostringstream out, err;
   ASSERT_EQ(run_report({copy, true, true}, out, err), kExitOk) << err.str();
   EXPECT_FALSE(fs::exists(copy + "/report/dossiers"));
@@ -273,7 +279,6 @@ TEST_F(ReportRun, NoDossiersLeavesOutTheDossiersAndTheRace) {
   const XmlDocument page(read_file(copy + "/report/index.html"));
   EXPECT_EQ(page.count("//a[contains(@href, 'dossiers/')]"), 0u);
   EXPECT_GE(page.count("//section[@id='fame']//img"), 1u) << "the hall of fame is still shown, as stills";
-  fs::remove_all(fs::path(copy).parent_path());
 }
 
 }  // namespace
