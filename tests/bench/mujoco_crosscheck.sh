@@ -3,7 +3,7 @@
 # of fame of an evolution run (under the run's settings), each simulated by Adam and,
 # exported as MJCF, by MuJoCo under Adam's control law; one Markdown table each.
 #   tests/bench/mujoco_crosscheck.sh [RUN_DIR]
-# Without RUN_DIR, examples/demo.toml is evolved into a temporary folder first (about 35 s).
+# Without RUN_DIR, examples/demo.toml is evolved into a temporary folder first (about 2 minutes).
 set -euo pipefail
 top=$(cd "$(dirname "$0")/../.." && pwd)
 build=${BUILD:-$top/build}
