@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 
+#include "core/numbers.h"
 #include "report/svg.h"
 #include "report/ticks.h"
 
@@ -22,16 +22,6 @@ const char* const kGrid = "#e6e6e6";
 const char* const kLabel = "#333";
 const char* const kContact = "#1f4e9c";
 
-std::string module_path(const sim::Trajectory& t, std::size_t module) {
-  return module < t.modules.size() ? t.modules[module] : "m" + std::to_string(module);
-}
-
-std::string seconds_text(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.2f", v);
-  return buf;
-}
-
 }  // namespace
 
 std::string gait_diagram_svg(const sim::Trajectory& trajectory, const sim::GaitStats& gait) {
@@ -39,7 +29,7 @@ std::string gait_diagram_svg(const sim::Trajectory& trajectory, const sim::GaitS
   std::vector<std::string> labels;
   double label_width = 60.0;
   for (std::size_t c = 0; c < ncube; ++c) {
-    labels.push_back(module_path(trajectory, c / 2) + (c % 2 ? " B" : " A"));
+    labels.push_back(sim::module_path(trajectory, c / 2) + (c % 2 ? " B" : " A"));
     label_width = std::max(label_width, text_width(labels.back(), 11.0));
   }
   const double left = std::min(label_width + 14.0, kWidth / 2.0);
@@ -73,7 +63,7 @@ std::string gait_diagram_svg(const sim::Trajectory& trajectory, const sim::GaitS
       const double x0 = px(interval.start), x1 = px(interval.end);
       if (!(x1 > x0)) continue;  // outside the timed phase
       svg.rect(x0, y + (kRow - kBar) / 2.0, x1 - x0, kBar, kContact, nullptr, "contact",
-               labels[c] + ": " + seconds_text(interval.start) + " to " + seconds_text(interval.end) + " s");
+               labels[c] + ": " + core::format_fixed(interval.start, 2) + " to " + core::format_fixed(interval.end, 2) + " s");
     }
     svg.text(left + pw + kDuty - 4.0, y + kRow / 2.0 + 4.0,
              std::to_string(static_cast<int>(std::lround(100.0 * gait.cubes[c].duty_factor))) + " %",

@@ -2,10 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <functional>
 
 #include "core/math.h"
+#include "core/numbers.h"
 #include "report/svg.h"
 #include "report/ticks.h"
 #include "robot/module.h"
@@ -33,19 +33,8 @@ const char* const kTorque = "#2a7d3f";
 const char* const kPower = "#b5541b";
 const char* const kStop = "#c21f3a";
 
-std::string module_path(const sim::Trajectory& t, int module) {
-  const auto m = static_cast<std::size_t>(module);
-  return m < t.modules.size() ? t.modules[m] : "m" + std::to_string(module);
-}
-
 // the hinge's whole range, its stops at the strip's edges
 const Axis kAngleAxis{-robot::kMaxAngle, robot::kMaxAngle, robot::kMaxAngle, {-robot::kMaxAngle, 0.0, robot::kMaxAngle}, 0};
-
-std::string seconds_text(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.2f", v);
-  return buf;
-}
 
 using Quantity = std::function<double(const sim::HingeSample&)>;
 
@@ -110,7 +99,7 @@ std::string joint_traces_svg(const sim::Trajectory& trajectory) {
 
   for (std::size_t h = 0; h < nhinge; ++h) {
     const double top = kPanel * static_cast<double>(h);
-    const std::string path = module_path(trajectory, trajectory.hinge_modules[h]);
+    const std::string path = sim::module_path(trajectory, static_cast<std::size_t>(trajectory.hinge_modules[h]));
     svg.rect(kLeft, top + kTitle, pw, 3.0 * kStrip + 2.0 * kGap, "#fff", nullptr, "joint", path);
     // the settling phase, lightly shaded under every strip
     if (trajectory.settle > t0)
@@ -133,7 +122,7 @@ std::string joint_traces_svg(const sim::Trajectory& trajectory) {
       const bool now = has(f, h) && std::fabs(f.hinges[h].angle) >= robot::kMaxAngle - kStopTolerance;
       if (now && !at_stop)
         svg.circle(px(f.time), a.y(std::clamp(f.hinges[h].angle, -robot::kMaxAngle, robot::kMaxAngle)), 3.0, kStop,
-                   nullptr, "stop", path + " at its stop at " + seconds_text(f.time) + " s");
+                   nullptr, "stop", path + " at its stop at " + core::format_fixed(f.time, 2) + " s");
       at_stop = now;
     }
     const Strip q = strip(svg, top + kTitle + kStrip + kGap, range(h, torque), "torque (N·m)");

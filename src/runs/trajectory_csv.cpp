@@ -9,11 +9,6 @@ namespace adam::runs {
 
 namespace {
 
-std::string module_name(const sim::Trajectory& t, int m) {
-  const auto i = static_cast<std::size_t>(m);
-  return i < t.modules.size() ? t.modules[i] : "m" + std::to_string(m);
-}
-
 std::string comments(const sim::Trajectory& t, std::size_t ncube) {
   const auto num = [](double v) { return core::format_double(v); };
   std::string out = "# adam trajectory (docs/trajectory.md): " + num(t.fps) + " frames per second, physics step " +
@@ -21,7 +16,7 @@ std::string comments(const sim::Trajectory& t, std::size_t ncube) {
                     " m, total mass " + num(t.total_mass) + " kg, gravity " + num(t.gravity) + " m/s^2\n";
   out += "# modules (module i has cubes 2i (A) and 2i+1 (B)):";
   const std::size_t nmodule = std::max(t.modules.size(), ncube / 2);
-  for (std::size_t m = 0; m < nmodule; ++m) out += " " + std::to_string(m) + "=" + module_name(t, static_cast<int>(m));
+  for (std::size_t m = 0; m < nmodule; ++m) out += " " + std::to_string(m) + "=" + sim::module_path(t, m);
   out += "\n";
   out += "# units: time s; com_*, cube*_x/y/z and penetration m; cube*_qw/qx/qy/qz unit quaternion; "
          "*_angle and *_target deg; *_rate deg/s; *_torque N m; *_work J since the start; "
@@ -41,7 +36,7 @@ std::string trajectory_csv(const sim::Trajectory& trajectory) {
     for (const char* f : {"x", "y", "z", "qw", "qx", "qy", "qz"}) out += "," + p + f;
   }
   for (int m : trajectory.hinge_modules)
-    for (const char* f : {"_angle", "_target", "_rate", "_torque", "_work"}) out += "," + module_name(trajectory, m) + f;
+    for (const char* f : {"_angle", "_target", "_rate", "_torque", "_work"}) out += "," + sim::module_path(trajectory, static_cast<std::size_t>(m)) + f;
   for (std::size_t c = 0; c < ncube; ++c) out += ",cube" + std::to_string(c) + "_contact";
   out += ",penetration\n";
   const auto num = [&](double v) { out += "," + core::format_double(v); };

@@ -46,4 +46,10 @@ struct Trajectory {
   std::vector<TrajectoryFrame> frames;
 };
 
+/// The path of module `module` (an index into the robot's modules): Trajectory::modules,
+/// or "m<index>" where the trajectory names no modules.
+inline std::string module_path(const Trajectory& t, std::size_t module) {
+  return module < t.modules.size() ? t.modules[module] : "m" + std::to_string(module);
+}
+
 }  // namespace adam::sim
