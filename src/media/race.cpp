@@ -16,6 +16,11 @@ namespace adam::media {
 namespace {
 
 constexpr double kLaneGap = 2.0;  // cube edges between the reaches of neighbouring robots
+// the camera: from the near side of the lanes (-y), looking across them from this high, so
+// that the lanes lie one above the other in the picture and the robots run left to right
+constexpr double kAcrossAzimuth = -90.0;  // deg
+constexpr double kAcrossElevation = 60.0;  // deg
+constexpr double kAcrossMargin = 1.1;      // the pack is framed this much wider than its bounding sphere
 
 // the least and greatest y any cube of the episode reaches
 std::pair<double, double> sideways_reach(const sim::Trajectory& trajectory) {
@@ -46,6 +51,27 @@ std::vector<std::string> race_caption(double t, double settle) {
 }
 
 }  // namespace
+
+RaceEntry heading_along_x(RaceEntry entry) {
+  auto& frames = entry.trajectory.frames;
+  if (frames.empty()) return entry;
+  const auto start = std::find_if(frames.begin(), frames.end(),
+                                  [&](const sim::TrajectoryFrame& f) { return f.time >= entry.trajectory.settle; });
+  const core::Vec3 from = start == frames.end() ? frames.front().com : start->com;
+  const core::Vec3 way = frames.back().com - from;
+  if (std::hypot(way.x(), way.y()) < 1e-9) return entry;  // it went nowhere: any heading is as good
+  const core::Mat3 turn = Eigen::AngleAxisd(-std::atan2(way.y(), way.x()), core::Vec3::UnitZ()).toRotationMatrix();
+  const core::Vec3 pivot(from.x(), from.y(), 0.0);
+  const auto turned = [&](const core::Vec3& p) -> core::Vec3 { return turn * (p - pivot) + pivot; };
+  for (auto& f : frames) {
+    for (auto& c : f.cubes) {
+      c.position = turned(c.position);
+      c.rotation = turn * c.rotation;
+    }
+    f.com = turned(f.com);
+  }
+  return entry;
+}
 
 std::vector<double> race_lanes(const std::vector<RaceEntry>& entries) {
   std::vector<std::pair<double, double>> reach;
@@ -93,13 +119,19 @@ core::Result<Movie> write_race(const std::vector<RaceEntry>& entries, const std:
   auto run = detail::MovieRun::open(path, options);
   if (!run) return run.diagnostics();
 
-  // 2. every robot at every moment, in its lane; the camera frames them all
-  const std::vector<double> lanes = race_lanes(entries);
+  // 2. every robot at every moment, running along +x in its lane; the camera frames them all
+  std::vector<RaceEntry> racers;
+  for (const auto& e : entries) racers.push_back(heading_along_x(e));
+  const std::vector<double> lanes = race_lanes(racers);
   std::vector<detail::EpisodeScenes> episodes;
-  for (std::size_t i = 0; i < entries.size(); ++i)
-    episodes.emplace_back(entries[i].robot, entries[i].trajectory, lane_offset(lanes, i));
-  detail::ViewCamera camera(render::CameraMode::chase, static_cast<double>(options.width) / options.height,
-                            options.fps, {});
+  for (std::size_t i = 0; i < racers.size(); ++i)
+    episodes.emplace_back(racers[i].robot, racers[i].trajectory, lane_offset(lanes, i));
+  render::CameraDef across;
+  across.aspect = static_cast<double>(options.width) / options.height;
+  across.azimuth = kAcrossAzimuth;
+  across.elevation = kAcrossElevation;
+  across.margin = kAcrossMargin;
+  detail::ViewCamera camera(across, options.fps);
   const double start = entries.front().trajectory.frames.front().time;
   const double settle = entries.front().trajectory.settle;
   const int count = detail::frame_count(duration, options.fps);

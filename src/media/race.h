@@ -20,6 +20,11 @@ struct RaceEntry {
   std::string label;  ///< its name in the picture, e.g. the robot's
 };
 
+/// The entry with its episode turned about the vertical through its centre of mass at the
+/// end of settling, so that its displacement over the timed phase points along +x: in a
+/// race every robot runs the same way, along its lane (its distance does not change).
+RaceEntry heading_along_x(RaceEntry entry);
+
 /// m, the sideways (y) shift of each entry's episode: entry i's lane is centred on
 /// y = i x the lane width, which holds the widest robot's sideways reach over its whole
 /// episode and a gap, so that no two robots ever overlap.
@@ -29,9 +34,11 @@ std::vector<double> race_lanes(const std::vector<RaceEntry>& entries);
 std::vector<int> race_ranks(const std::vector<double>& distances);
 
 /// Draws the race into the movie `path`: as long as the longest episode (a finished one
-/// stays where it ended), the chase camera on all robots, each labelled "RANK. LABEL
-/// DISTANCE m" with its rank by the distance it has come since its settling ended. Of
-/// options, camera and labels are ignored. On failure nothing is left behind.
+/// stays where it ended), each robot turned by heading_along_x and in its lane, a camera
+/// that looks across the lanes from above their near side and follows the pack, each robot
+/// labelled "RANK. LABEL DISTANCE m" with its rank by the distance it has come since its
+/// settling ended. Of options, camera and labels are ignored. On failure nothing is left
+/// behind.
 core::Result<Movie> write_race(const std::vector<RaceEntry>& entries, const std::string& path,
                                const MovieOptions& options = {});
 

@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <limits>
 
@@ -66,6 +68,32 @@ TEST(Race, LanesNeverOverlap) {
     else
       EXPECT_GE(y, b.first);
   }
+}
+
+TEST(Race, EveryRobotRunsAlongPlusX) {
+  const robot::Robot chain = testing::powered_chain(3);
+  // the synthetic robot heads 16.7 degrees left of +x and turns as it goes
+  RaceEntry entry{chain, testing::synthetic_trajectory(chain, 2.0, 30.0, 0.5, 0.2), "chain"};
+  const auto settled = [](const sim::Trajectory& t) {
+    return std::find_if(t.frames.begin(), t.frames.end(), [&](const auto& f) { return f.time >= t.settle; })->com;
+  };
+  const core::Vec3 before = entry.trajectory.frames.back().com - settled(entry.trajectory);
+  ASSERT_GT(std::abs(before.y()), 0.05);
+  const RaceEntry turned = heading_along_x(entry);
+  const core::Vec3 after = turned.trajectory.frames.back().com - settled(turned.trajectory);
+  EXPECT_NEAR(after.y(), 0.0, 1e-12);
+  EXPECT_NEAR(after.x(), std::hypot(before.x(), before.y()), 1e-12) << "the same distance, along +x";
+  EXPECT_NEAR(after.z(), before.z(), 1e-12);
+  // a rigid turn: the cubes keep their distances and their heights
+  for (std::size_t k = 0; k < turned.trajectory.frames.size(); k += 7) {
+    const auto& a = entry.trajectory.frames[k].cubes;
+    const auto& b = turned.trajectory.frames[k].cubes;
+    EXPECT_NEAR((b[0].position - b[3].position).norm(), (a[0].position - a[3].position).norm(), 1e-12);
+    EXPECT_NEAR(b[2].position.z(), a[2].position.z(), 1e-12);
+  }
+  // a robot that goes nowhere is left as it is
+  RaceEntry still{chain, testing::synthetic_trajectory(chain, 0.4, 30.0, 0.5, 0.2), "still"};
+  EXPECT_EQ(heading_along_x(still).trajectory.frames.back().com, still.trajectory.frames.back().com);
 }
 
 TEST(Race, RanksGoToTheFarthest) {

@@ -99,6 +99,8 @@ ViewCamera::ViewCamera(render::CameraMode mode, double aspect, double fps, const
   if (mode == render::CameraMode::fixed) m_everywhere = everywhere;
 }
 
+ViewCamera::ViewCamera(const render::CameraDef& def, double fps) : m_rig(def), m_dt(1.0 / fps) {}
+
 render::Camera ViewCamera::next(const render::Sphere& subject) { return m_rig.update(m_everywhere.value_or(subject), m_dt); }
 
 std::vector<video::Label> module_labels(const render::Camera& camera, int width, int height,

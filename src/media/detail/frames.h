@@ -67,6 +67,8 @@ class EpisodeScenes {
 class ViewCamera {
  public:
   ViewCamera(render::CameraMode mode, double aspect, double fps, const render::Sphere& everywhere);
+  /// A camera of `def` that follows its subject (a chase camera placed as `def` says).
+  ViewCamera(const render::CameraDef& def, double fps);
   render::Camera next(const render::Sphere& subject);
 
  private:
