@@ -1,6 +1,14 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# a test may take this long; the sanitizers make the longest ones (kill-and-resume runs
+# of adam evolve) two to three times slower
+if(ADAM_SANITIZE OR ADAM_FUZZ)
+  set(ADAM_TEST_TIMEOUT 600)
+else()
+  set(ADAM_TEST_TIMEOUT 300)
+endif()
+
 # one test executable per subsystem; tests may include src/ internals (detail/)
 function(adam_test name)
   add_executable(${name} ${ARGN})
@@ -12,7 +20,7 @@ function(adam_test name)
     ADAM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     ADAM_BINARY="$<TARGET_FILE:adam>"
     ADAM_FAULTY_BINARY="$<TARGET_FILE:adam_with_faults>")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 ${ADAM_TEST_PROPERTIES})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${ADAM_TEST_TIMEOUT} ${ADAM_TEST_PROPERTIES})
 endfunction()
 
 set(ADAM_TEST_LIBS adam_core)
