@@ -1,6 +1,5 @@
 #include <unistd.h>
 
-#include <algorithm>
 #include <filesystem>
 #include <optional>
 #include <ostream>
@@ -84,16 +83,15 @@ int evolve(runs::RunSession& s, evo::Evaluator& pool, int workers, const EvolveO
   // the hall of fame simulated again under reference physics (sim::verify): run.json and
   // the report say which robots' distances belong to them
   progress.say("verifying the hall of fame");
-  auto verdicts = runs::verify_hall_of_fame(run, s.config().simulation);
-  if (!verdicts) {
+  const auto robust = s.verify_hall_of_fame();
+  if (!robust) {
     err << "adam: " << core::interrupt_name(core::InterruptGuard::signal_number())
         << " while verifying the hall of fame; the checkpoint is saved. Resume with:\n"
         << "  adam evolve --resume " << s.dir() << "\n";
     return 128 + core::InterruptGuard::signal_number();
   }
-  const auto robust = std::count_if(verdicts->begin(), verdicts->end(), [](const auto& v) { return v.robust; });
-  progress.say("hall of fame: " + std::to_string(robust) + " of " + std::to_string(verdicts->size()) + " robust");
-  s.set_hall_of_fame(std::move(verdicts).value());
+  progress.say("hall of fame: " + std::to_string(*robust) + " of " + std::to_string(s.record().hall_of_fame.size()) +
+               " robust");
   if (auto saved = s.finish(); !saved) {
     progress.finish();
     err << core::format_all(saved.diagnostics())

@@ -16,7 +16,6 @@
 #include "runs/evaluation_farm.h"
 #include "runs/experiment_folder.h"
 #include "runs/experiment_runner.h"
-#include "runs/run_lock.h"
 #include "runs/run_files.h"
 
 namespace adam::app {
@@ -127,9 +126,7 @@ int run_experiment(const ExperimentOptions& options, std::ostream& out, std::ost
     for (const auto& job : runner.jobs()) {
       std::error_code ec;
       if (fs::exists(job.dir + "/" + runs::kReportDir + "/index.html", ec)) continue;
-      auto lock = runs::RunLock::acquire(job.dir);
-      if (!lock) return fail(err, lock.diagnostics());
-      if (const int code = write_report(job.dir, out, err, false, false); code != kExitOk) return code;
+      if (const int code = run_report({job.dir, true, true}, out, err); code != kExitOk) return code;
     }
   if (const int code = run_summary({{dir}, dir + "/" + runs::kSummaryDir}, out, err); code != kExitOk) return code;
   out << "experiment folder: " << dir << "\n";

@@ -131,7 +131,7 @@ struct ReportOptions {
 /// Writes RUN_DIR/report/index.html and its files, holding the run folder's lock.
 int run_report(const ReportOptions& options, std::ostream& out, std::ostream& err);
 /// The same without the lock, for `adam evolve`, which holds it, at the end of a run.
-/// `timelapse` and `dossiers` as in report::ReportOptions (an experiment's runs leave both out).
+/// `timelapse` and `dossiers` as in report::ReportOptions.
 int write_report(const std::string& dir, std::ostream& out, std::ostream& err, bool timelapse = true,
                  bool dossiers = true);
 

@@ -96,9 +96,8 @@ class ReportBuilder {
     // the run scored the robot by the least distance of its robust evaluation's episodes,
     // of which the movie is the first (the nominal one): scored again the same way, it
     // must get the same fitness
-    const int episodes = m_run.config().robust_evaluations;
     const double again =
-        episodes <= 1 ? film->episode.fitness : runs::sim_evaluator(m_f.config.simulation, episodes)(best.robot).fitness;
+        runs::sim_evaluator(m_f.config.simulation, m_run.config().robust_evaluations)(best.robot).fitness;
     if (again != best.fitness)
       m_notes.push_back({core::Severity::warning, m_f.dir, 0, 0,
                          "robot " + std::to_string(best.id) + " scored again: " + core::format_double(again) +

@@ -1,6 +1,5 @@
 #include "runs/experiment_runner.h"
 
-#include <algorithm>
 #include <filesystem>
 #include <map>
 #include <stdexcept>
@@ -9,7 +8,6 @@
 #include "core/numbers.h"
 #include "runs/experiment_folder.h"
 #include "runs/run_files.h"
-#include "runs/run_record.h"
 #include "runs/run_session.h"
 
 namespace adam::runs {
@@ -146,16 +144,14 @@ core::Result<bool> ExperimentRunner::finish(Going& g, ExperimentListener& listen
   // the hall of fame verified as `adam evolve` does, so that the summary shows whose
   // distances belong to the robots; interrupted, the run stays ended but for its last
   // files, and a resumed experiment verifies it again
-  auto verdicts = verify_hall_of_fame(g.session.evolution(), g.session.config().simulation);
-  if (!verdicts) return false;
-  const auto robust = std::count_if(verdicts->begin(), verdicts->end(), [](const auto& v) { return v.robust; });
-  const std::size_t verified = verdicts->size();
-  g.session.set_hall_of_fame(std::move(verdicts).value());
+  const auto robust = g.session.verify_hall_of_fame();
+  if (!robust) return false;
   if (auto f = g.session.finish(); !f) return f;
   ++m_complete;
   m_done_evaluations += g.session.evolution().state().evaluations;
   listener.say("done " + g.job->label + ": best " + core::format_fixed(g.session.evolution().best().fitness, 3) +
-               " m, hall of fame " + std::to_string(robust) + "/" + std::to_string(verified) + " robust (" +
+               " m, hall of fame " + std::to_string(*robust) + "/" +
+               std::to_string(g.session.record().hall_of_fame.size()) + " robust (" +
                std::to_string(m_complete) + " of " + std::to_string(m_jobs.size()) + " runs)");
   return true;
 }

@@ -1,5 +1,6 @@
 #include "runs/run_session.h"
 
+#include <algorithm>
 #include <filesystem>
 
 #include "runs/baselines.h"
@@ -67,6 +68,14 @@ core::Result<bool> RunSession::step(evo::Evaluator& evaluator) {
 }
 
 core::Result<bool> RunSession::finish() { return save(true); }
+
+std::optional<int> RunSession::verify_hall_of_fame() {
+  auto verdicts = runs::verify_hall_of_fame(m_run, m_config.simulation);
+  if (!verdicts) return std::nullopt;
+  const auto robust = std::count_if(verdicts->begin(), verdicts->end(), [](const FameVerdict& v) { return v.robust; });
+  m_record.hall_of_fame = std::move(verdicts).value();
+  return static_cast<int>(robust);
+}
 
 core::Result<std::vector<BaselineResult>> measure_baselines(const RunConfig& config, evo::Evaluator& evaluator) {
   auto baselines = load_baselines(config.evolution.geometry);

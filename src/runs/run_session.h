@@ -12,6 +12,7 @@
 #include <chrono>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -46,6 +47,11 @@ class RunSession {
 
   /// The hall of fame verified (verify_fame), for run.json; finish() writes it.
   void set_hall_of_fame(std::vector<FameVerdict> verdicts) { m_record.hall_of_fame = std::move(verdicts); }
+
+  /// Verifies the run's hall of fame under its settings (runs::verify_hall_of_fame) and
+  /// keeps the verdicts for finish(); how many are robust (of record().hall_of_fame), or
+  /// nullopt when an interrupt stopped it, which keeps nothing.
+  std::optional<int> verify_hall_of_fame();
 
   /// The evaluators this session uses, for run.json.
   void set_workers(int workers) { m_record.clock.workers = workers; }

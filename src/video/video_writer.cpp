@@ -65,18 +65,10 @@ std::string pipeline_quoted(const std::string& text) {
   return out + "\"";
 }
 
-// H.264 through OpenCV's GStreamer backend: x264's veryfast preset at constant quality
-// 23 (x264's default quality). OpenCV's FFmpeg backend opens x264 at its slow default
-// preset with a bit rate of 1.5 bits per pixel and passes it no options (OpenCV 4.6 reads
-// OPENCV_FFMPEG_WRITER_OPTIONS only to choose hardware acceleration), and more than half
-// of x264's time then goes to trellis quantisation. The pipeline needs the
-// x264enc and mp4mux elements (gstreamer1.0-plugins-ugly and -good); without them the
-// FFmpeg backend writes the same format.
-bool open_h264_gstreamer(cv::VideoWriter& writer, const std::string& temp, const VideoDef& def) {
-  const std::string pipeline =
-      "appsrc ! videoconvert ! video/x-raw,format=I420 ! x264enc speed-preset=veryfast pass=qual quantizer=23 "
-      "! video/x-h264,profile=high ! mp4mux ! filesink location=" +
-      pipeline_quoted(temp);
+// `codec` through OpenCV's GStreamer backend, into `temp`
+bool open_gstreamer(cv::VideoWriter& writer, const std::string& temp, const VideoDef& def, const Codec& codec) {
+  const std::string pipeline = "appsrc ! videoconvert ! video/x-raw,format=I420 ! " + codec.gstreamer +
+                               " ! filesink location=" + pipeline_quoted(temp);
   // a pipeline that cannot be built is an expected outcome here, not a message for the user
   const auto level = cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_SILENT);
   const bool opened =
@@ -87,8 +79,17 @@ bool open_h264_gstreamer(cv::VideoWriter& writer, const std::string& temp, const
 
 }  // namespace
 
-Codec h264() { return {"H.264", "avc1", ".mp4"}; }
-Codec vp9() { return {"VP9", "VP90", ".webm"}; }
+// x264's veryfast preset at constant quality 23 (x264's default quality). OpenCV's FFmpeg
+// backend opens x264 at its slow default preset with a bit rate of 1.5 bits per pixel and
+// passes it no options (OpenCV 4.6 reads OPENCV_FFMPEG_WRITER_OPTIONS only to choose
+// hardware acceleration), and more than half of x264's time then goes to trellis
+// quantisation. The elements come from gstreamer1.0-plugins-ugly (x264enc) and -good
+// (mp4mux); without them the FFmpeg backend writes the same format.
+Codec h264() {
+  return {"H.264", "avc1", ".mp4",
+          "x264enc speed-preset=veryfast pass=qual quantizer=23 ! video/x-h264,profile=high ! mp4mux"};
+}
+Codec vp9() { return {"VP9", "VP90", ".webm", ""}; }
 
 core::Result<bool> check_video_def(const VideoDef& def, const std::string& path) {
   const auto bad = [&](const std::string& why) { return core::error_at(path, 0, 0, why); };
@@ -197,8 +198,7 @@ core::Result<VideoWriter> VideoWriter::open(const std::string& path, const Video
     const int fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
     if (fd < 0) return error(target, std::string("cannot create the movie: ") + std::strerror(errno));
     ::close(fd);
-    const bool is_h264 = codec.fourcc == h264().fourcc && codec.extension == ".mp4";
-    if ((is_h264 && open_h264_gstreamer(impl->writer, temp, def)) ||
+    if ((!codec.gstreamer.empty() && open_gstreamer(impl->writer, temp, def, codec)) ||
         (impl->writer.open(temp, cv::CAP_FFMPEG, fourcc_of(codec), def.fps, cv::Size(def.width, def.height), true) &&
          impl->writer.isOpened())) {
       impl->codec = codec;

@@ -19,11 +19,15 @@ namespace adam::video {
 
 struct Codec {
   std::string name;       ///< for messages: "H.264"
-  std::string fourcc;     ///< OpenCV's four-character code: "avc1"
+  std::string fourcc;     ///< OpenCV's four-character code for its FFmpeg backend: "avc1"
   std::string extension;  ///< container: ".mp4"
+  /// GStreamer elements from I420 frames to the container (encoder ! muxer), which OpenCV's
+  /// GStreamer backend tries before its FFmpeg backend; empty: FFmpeg only
+  std::string gstreamer;
 };
 
-Codec h264();  ///< avc1 in .mp4 (not mp4v: browsers do not play MPEG-4 Part 2)
+/// avc1 in .mp4 (not mp4v: browsers do not play MPEG-4 Part 2), by x264 through GStreamer
+Codec h264();
 Codec vp9();   ///< VP90 in .webm
 
 struct VideoDef {

@@ -192,7 +192,7 @@ TEST_F(Video, WebmTargetsGetVp9) {
 TEST_F(Video, FallsBackToVp9WhenH264CannotBeOpenedAndSaysSo) {
   // an encoder FFmpeg does not have stands in for a missing H.264
   VideoDef def = small();
-  def.codecs = {Codec{"H.264", "zzzz", ".mp4"}, vp9()};
+  def.codecs = {Codec{"H.264", "zzzz", ".mp4", ""}, vp9()};
   const std::string path = dir + "/movie.mp4";
   auto writer = VideoWriter::open(path, def);
   ASSERT_TRUE(writer.ok()) << core::format_all(writer.diagnostics());
@@ -210,7 +210,7 @@ TEST_F(Video, FallsBackToVp9WhenH264CannotBeOpenedAndSaysSo) {
 
 TEST_F(Video, NoEncoderAtAllIsAnError) {
   VideoDef def = small();
-  def.codecs = {Codec{"nothing", "zzzz", ".mp4"}};
+  def.codecs = {Codec{"nothing", "zzzz", ".mp4", ""}};
   const auto writer = VideoWriter::open(dir + "/movie.mp4", def);
   ASSERT_FALSE(writer.ok());
   EXPECT_NE(core::format_all(writer.diagnostics()).find("no video encoder could be opened"), std::string::npos);
