@@ -1,7 +1,8 @@
-# the worker farm: robots evaluated in worker processes (adam_farm, part of adam) or on
-# MPI ranks (libadam_mpi.so, the only MPI user, which adam evolve opens under MPI)
+# the worker farm: jobs in worker processes, robots evaluated in them (adam_farm, part of
+# adam) or on MPI ranks (libadam_mpi.so, the only MPI user, which adam evolve opens under MPI)
 add_library(adam_farm STATIC
   job_codec.cpp
+  worker_pool.cpp
   process_pool.cpp
   mpi_launcher.cpp)
 target_link_libraries(adam_farm PUBLIC adam_evo)

@@ -1,110 +1,23 @@
 #include "farm/process_pool.h"
 
-#include <poll.h>
-#include <signal.h>
-#include <sys/prctl.h>
-#include <sys/socket.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
-#include <algorithm>
-#include <cerrno>
-#include <climits>
-#include <cmath>
-#include <cstdio>
-#include <stdexcept>
-#include <system_error>
+#include <cstdint>
+#include <string>
 
-#include "core/bytes.h"
 #include "core/machine.h"
-#include "core/numbers.h"
 #include "farm/job_codec.h"
 
 namespace adam::farm {
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
-
-// a frame is a u32 length and that many bytes; longer ones are malformed
-constexpr std::uint32_t kMaxFrame = 64u << 20;
-
-std::system_error system_failure(const char* what) { return {errno, std::generic_category(), what}; }
-
-bool send_all(int fd, std::string_view bytes) {
-  while (!bytes.empty()) {
-    const ssize_t n = ::send(fd, bytes.data(), bytes.size(), MSG_NOSIGNAL);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) return false;
-    bytes.remove_prefix(static_cast<std::size_t>(n));
-  }
-  return true;
-}
-
-bool send_frame(int fd, std::string_view payload) {
-  core::ByteWriter out;
-  out.u32(static_cast<std::uint32_t>(payload.size()));
-  out.raw(payload);
-  return send_all(fd, out.bytes());
-}
-
-bool read_exact(int fd, char* data, std::size_t size) {
-  while (size > 0) {
-    const ssize_t n = ::read(fd, data, size);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) return false;
-    data += n;
-    size -= static_cast<std::size_t>(n);
-  }
-  return true;
-}
-
-// the worker's side: serve robots until the pipe closes or the caller is gone
-[[noreturn]] void serve(int fd, const evo::EvaluateOne& fn) {
-  for (;;) {
-    char header[4];
-    if (!read_exact(fd, header, sizeof header)) ::_exit(0);
-    core::ByteReader length(std::string_view(header, sizeof header));
-    const std::uint32_t size = length.u32();
-    if (size > kMaxFrame) ::_exit(3);
-    std::string frame(size, '\0');
-    if (!read_exact(fd, frame.data(), size)) ::_exit(0);
-    const auto job = decode_job(frame);
-    if (!job) ::_exit(3);
-    if (!send_frame(fd, encode_result(job->index, evo::evaluate_guarded(fn, job->robot)))) ::_exit(0);
-  }
-}
-
-std::string describe_end(int status) {
-  if (WIFSIGNALED(status)) return "worker crashed (signal " + std::to_string(WTERMSIG(status)) + ")";
-  if (WIFEXITED(status)) return "worker crashed (exit status " + std::to_string(WEXITSTATUS(status)) + ")";
-  return "worker crashed";
-}
-
-// waits for `pid`; one that has not ended within `grace` is killed. -1 when the status is
-// unknown (someone else reaped it).
-int reap(pid_t pid, std::chrono::milliseconds grace) {
-  const auto give_up = Clock::now() + grace;
-  bool killed = false;
-  for (;;) {
-    int status = 0;
-    const pid_t r = ::waitpid(pid, &status, killed ? 0 : WNOHANG);
-    if (r == pid) return status;
-    if (r < 0 && errno == EINTR) continue;
-    if (r < 0) return -1;
-    if (!killed && Clock::now() >= give_up) {
-      ::kill(pid, SIGKILL);
-      killed = true;
-      continue;
-    }
-    ::usleep(1000);
-  }
-}
-
-int poll_timeout_ms(Clock::time_point now, Clock::time_point deadline) {
-  if (deadline <= now) return 0;
-  const double ms = std::ceil(std::chrono::duration<double, std::milli>(deadline - now).count());
-  return ms >= INT_MAX ? INT_MAX : static_cast<int>(ms);
+// the worker's side of one job: a robot in, its evaluation out; a job that cannot be read
+// ends the worker, which the caller reports
+std::string serve_robot(const evo::EvaluateOne& fn, std::string_view bytes) {
+  const auto job = decode_job(bytes);
+  if (!job) ::_exit(3);
+  return encode_result(job->index, evo::evaluate_guarded(fn, job->robot));
 }
 
 }  // namespace
@@ -113,186 +26,24 @@ PoolOptions pool_options(const evo::Config& config) {
   return {config.workers == 0 ? core::processor_count() : config.workers, config.worker_time_limit};
 }
 
-ProcessPool::ProcessPool(evo::EvaluateOne fn, PoolOptions options) : m_fn(std::move(fn)), m_options(options) {
-  if (options.workers < 1 || options.workers > 256)
-    throw std::invalid_argument("worker count " + std::to_string(options.workers) + " outside [1, 256]");
-  if (!(options.time_limit > 0) || !std::isfinite(options.time_limit))
-    throw std::invalid_argument("worker time limit " + core::format_double(options.time_limit) + " s is not > 0");
-  m_workers.resize(static_cast<std::size_t>(options.workers));
-  try {
-    for (auto& w : m_workers) start(w);
-  } catch (...) {
-    for (auto& w : m_workers)
-      if (w.pid > 0) stop(w, true);
-    throw;
-  }
-}
-
-ProcessPool::~ProcessPool() {
-  // idle workers exit when their pipe closes; busy ones (an evaluation that threw) are killed
-  for (auto& w : m_workers) {
-    if (w.fd >= 0) ::close(w.fd);
-    w.fd = -1;
-    if (w.pid > 0 && w.job >= 0) ::kill(w.pid, SIGKILL);
-  }
-  for (auto& w : m_workers)
-    if (w.pid > 0) reap(w.pid, std::chrono::seconds(2));
-}
-
-std::vector<int> ProcessPool::worker_pids() const {
-  std::vector<int> out;
-  for (const auto& w : m_workers)
-    if (w.pid > 0) out.push_back(w.pid);
-  return out;
-}
-
-void ProcessPool::start(Worker& worker) {
-  int fds[2];
-  if (::socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, fds) != 0) throw system_failure("socketpair");
-  const pid_t master = ::getpid();
-  // buffered output would otherwise be written twice if a worker flushes it
-  std::fflush(nullptr);
-  const pid_t pid = ::fork();
-  if (pid < 0) {
-    const auto error = system_failure("fork");
-    ::close(fds[0]);
-    ::close(fds[1]);
-    throw error;
-  }
-  if (pid == 0) {
-    ::prctl(PR_SET_PDEATHSIG, SIGKILL);
-    if (::getppid() != master) ::_exit(0);  // the caller died before prctl took effect
-    ::signal(SIGINT, SIG_IGN);
-    // a worker holds no copy of the caller's files: other workers' pipes must close when
-    // the caller closes them, and a run folder's lock must end with the caller
-    const auto own = static_cast<unsigned>(fds[1]);
-    if (own > 3) ::close_range(3, own - 1, 0);
-    ::close_range(own + 1, ~0U, 0);
-    serve(fds[1], m_fn);
-  }
-  ::close(fds[1]);
-  worker.pid = pid;
-  worker.fd = fds[0];
-  worker.inbox.clear();
-  worker.job = -1;
-}
-
-std::string ProcessPool::stop(Worker& worker, bool kill) {
-  if (worker.fd >= 0) ::close(worker.fd);
-  if (kill) ::kill(worker.pid, SIGKILL);
-  const int status = reap(worker.pid, std::chrono::seconds(1));
-  worker = Worker{};
-  return status < 0 ? "worker crashed" : describe_end(status);
-}
-
-void ProcessPool::abandon_jobs() {
-  for (auto& w : m_workers)
-    if (w.pid > 0 && w.job >= 0) stop(w, true);
-}
+ProcessPool::ProcessPool(evo::EvaluateOne fn, PoolOptions options)
+    : m_pool([fn = std::move(fn)](std::string_view job) { return serve_robot(fn, job); }, options) {}
 
 std::vector<evo::Evaluation> ProcessPool::evaluate(const std::vector<robot::Robot>& robots) {
-  Batch batch{robots, std::vector<evo::Evaluation>(robots.size())};
-  try {
-    while (batch.finished < robots.size()) {
-      send_jobs(batch);
-      for (Worker* w : wait_for_replies()) read_reply(batch, *w);
-      kill_late(batch);
+  std::vector<std::string> jobs;
+  jobs.reserve(robots.size());
+  for (std::size_t i = 0; i < robots.size(); ++i) jobs.push_back(encode_job(static_cast<std::uint32_t>(i), robots[i]));
+  const std::vector<Reply> replies = m_pool.run(jobs);
+  std::vector<evo::Evaluation> out(robots.size());
+  for (std::size_t i = 0; i < robots.size(); ++i) {
+    if (!replies[i].failure.empty()) {
+      out[i] = {0.0, replies[i].failure};
+      continue;
     }
-  } catch (...) {
-    abandon_jobs();
-    throw;
+    const auto result = decode_result(replies[i].bytes);
+    out[i] = result && result->index == i ? result->evaluation : evo::Evaluation{0.0, "worker sent a malformed reply"};
   }
-  return std::move(batch.results);
-}
-
-// 1. one robot to each idle worker
-void ProcessPool::send_jobs(Batch& batch) {
-  for (auto& w : m_workers) {
-    if (batch.next >= batch.robots.size()) break;
-    if (w.job >= 0) continue;
-    const std::string job = encode_job(static_cast<std::uint32_t>(batch.next), batch.robots[batch.next]);
-    // a worker that is gone before it got the robot (killed while idle) is not the
-    // robot's fault: the robot gets one more try with a fresh worker
-    if (!hand_over(w, batch.next, job)) {
-      stop(w, false);
-      ++m_lost;
-      if (!hand_over(w, batch.next, job)) lose(batch, w, false, "");
-    }
-    ++batch.next;
-  }
-}
-
-bool ProcessPool::hand_over(Worker& worker, std::size_t index, const std::string& job) {
-  const auto limit = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(m_options.time_limit));
-  if (worker.pid < 0) start(worker);
-  worker.job = static_cast<long>(index);
-  worker.deadline = Clock::now() + limit;
-  return send_frame(worker.fd, job);
-}
-
-// 2. wait for a reply, an end or the first deadline; the busy workers with something to read
-std::vector<ProcessPool::Worker*> ProcessPool::wait_for_replies() {
-  std::vector<pollfd> fds;
-  std::vector<Worker*> busy;
-  Clock::time_point first_deadline = Clock::time_point::max();
-  for (auto& w : m_workers)
-    if (w.job >= 0) {
-      fds.push_back({w.fd, POLLIN, 0});
-      busy.push_back(&w);
-      first_deadline = std::min(first_deadline, w.deadline);
-    }
-  if (busy.empty()) return {};
-  const int ready = ::poll(fds.data(), fds.size(), poll_timeout_ms(Clock::now(), first_deadline));
-  if (ready < 0 && errno != EINTR) throw system_failure("poll");
-  std::vector<Worker*> readable;
-  for (std::size_t k = 0; ready > 0 && k < busy.size(); ++k)
-    if (fds[k].revents != 0) readable.push_back(busy[k]);
-  return readable;
-}
-
-// 3. read what arrived; a reply is complete once its whole frame is in
-void ProcessPool::read_reply(Batch& batch, Worker& worker) {
-  char buffer[65536];
-  const ssize_t got = ::read(worker.fd, buffer, sizeof buffer);
-  if (got < 0 && (errno == EINTR || errno == EAGAIN)) return;
-  if (got <= 0) {
-    lose(batch, worker, false, "");
-    return;
-  }
-  worker.inbox.append(buffer, static_cast<std::size_t>(got));
-  if (worker.inbox.size() < 4) return;
-  core::ByteReader header(std::string_view(worker.inbox).substr(0, 4));
-  const std::uint32_t size = header.u32();
-  if (size > kMaxFrame || worker.inbox.size() > 4 + std::size_t{size}) {
-    lose(batch, worker, true, "worker sent a malformed reply");
-    return;
-  }
-  if (worker.inbox.size() < 4 + std::size_t{size}) return;
-  auto reply = decode_result(std::string_view(worker.inbox).substr(4));
-  if (!reply || reply->index != static_cast<std::uint32_t>(worker.job)) {
-    lose(batch, worker, true, "worker sent a malformed reply");
-    return;
-  }
-  batch.results[static_cast<std::size_t>(worker.job)] = std::move(reply->evaluation);
-  ++batch.finished;
-  worker.job = -1;
-  worker.inbox.clear();
-}
-
-// 4. kill what ran out of time
-void ProcessPool::kill_late(Batch& batch) {
-  const auto now = Clock::now();
-  for (auto& w : m_workers)
-    if (w.job >= 0 && w.deadline <= now)
-      lose(batch, w, true, "worker timed out after " + core::format_double(m_options.time_limit) + " s");
-}
-
-void ProcessPool::lose(Batch& batch, Worker& worker, bool kill, std::string reason) {
-  const auto job = static_cast<std::size_t>(worker.job);
-  std::string ended = stop(worker, kill);
-  batch.results[job] = {0.0, reason.empty() ? std::move(ended) : std::move(reason)};
-  ++batch.finished;
-  ++m_lost;
+  return out;
 }
 
 }  // namespace adam::farm
