@@ -110,7 +110,7 @@ adam_test(evo_tests evo/config_test.cpp evo/random_robot_test.cpp evo/mutation_t
   evo/checkpoint_test.cpp evo/placement_test.cpp)
 
 set(ADAM_TEST_LIBS adam_farm)
-adam_test(farm_tests farm/process_pool_test.cpp)
+adam_test(farm_tests farm/process_pool_test.cpp farm/worker_pool_test.cpp)
 
 # the report's pages and plots are read back with libxml2's XML parser, the replay page
 # in headless Chromium (support/chromium.h needs OpenCV's headers)

@@ -162,7 +162,15 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
   auto* report_cmd = app.add_subcommand("report", "Write the HTML report of a run into RUN_DIR/report/");
   report_cmd->add_option("run_dir", report.run_dir, "Run folder of 'adam evolve'")->required()->check(path_validator());
   report_cmd->add_flag("--no-timelapse", report.no_timelapse, "Leave out the movie of the run's new best robots");
-  report_cmd->add_flag("--no-dossiers", report.no_dossiers, "Leave out the hall of fame's dossiers and their race");
+  auto* dossiers = report_cmd
+                       ->add_option("--dossiers", report.dossiers,
+                                    "Make the dossiers of the hall of fame's first N robots and their race (default " +
+                                        std::to_string(runs::kDossiersByDefault) + ")")
+                       ->check(CLI::Range(0, runs::kHallOfFame));
+  report_cmd
+      ->add_flag_callback(
+          "--no-dossiers", [&report] { report.dossiers = 0; }, "Leave out the hall of fame's dossiers and their race")
+      ->excludes(dossiers);
 
   ExportOptions export_options;
   auto* export_cmd = app.add_subcommand("export", "Write a robot as MJCF (MuJoCo) or URDF for other simulators");

@@ -126,7 +126,7 @@ int run_experiment(const ExperimentOptions& options, std::ostream& out, std::ost
     for (const auto& job : runner.jobs()) {
       std::error_code ec;
       if (fs::exists(job.dir + "/" + runs::kReportDir + "/index.html", ec)) continue;
-      if (const int code = run_report({job.dir, true, true}, out, err); code != kExitOk) return code;
+      if (const int code = run_report({job.dir, true, 0}, out, err); code != kExitOk) return code;
     }
   if (const int code = run_summary({{dir}, dir + "/" + runs::kSummaryDir}, out, err); code != kExitOk) return code;
   out << "experiment folder: " << dir << "\n";

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <filesystem>
 #include <ostream>
+#include <string>
 
 #include "app/commands.h"
 #include "app/plugins.h"
@@ -13,7 +14,19 @@
 
 namespace adam::app {
 
-int write_report(const std::string& dir, std::ostream& out, std::ostream& err, bool timelapse, bool dossiers) {
+namespace {
+
+// "5 dossiers in 2 worker processes, ", "1 dossier, " or nothing
+std::string dossiers_made(int dossiers, int workers) {
+  if (dossiers == 0) return "";
+  std::string s = std::to_string(dossiers) + (dossiers == 1 ? " dossier" : " dossiers");
+  if (workers > 0) s += " in " + std::to_string(workers) + (workers == 1 ? " worker process" : " worker processes");
+  return s + ", ";
+}
+
+}  // namespace
+
+int write_report(const std::string& dir, std::ostream& out, std::ostream& err, bool timelapse, int dossiers) {
   const auto start = std::chrono::steady_clock::now();
   const auto media = media_plugin();
   if (!media) {
@@ -29,8 +42,8 @@ int write_report(const std::string& dir, std::ostream& out, std::ostream& err, b
   }
   err << core::format_all(made->notes);
   const double took = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  out << "report: " << made->index << " (" << core::format_fixed(made->movie_seconds, 1) << " s movie, made in "
-      << core::format_fixed(took, 1) << " s)\n";
+  out << "report: " << made->index << " (" << core::format_fixed(made->movie_seconds, 1) << " s movie, "
+      << dossiers_made(made->dossiers, made->dossier_workers) << "made in " << core::format_fixed(took, 1) << " s)\n";
   return kExitOk;
 }
 
@@ -41,7 +54,7 @@ int run_report(const ReportOptions& options, std::ostream& out, std::ostream& er
     // one process at a time in a run folder
     auto lock = runs::RunLock::acquire(options.run_dir);
     if (!lock) return fail(err, lock.diagnostics());
-    return write_report(options.run_dir, out, err, !options.no_timelapse, !options.no_dossiers);
+    return write_report(options.run_dir, out, err, !options.no_timelapse, options.dossiers);
   }
   return write_report(options.run_dir, out, err);  // says that it is no run folder
 }

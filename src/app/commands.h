@@ -11,6 +11,7 @@
 
 #include "core/diagnostic.h"
 #include "runs/evaluation_farm.h"
+#include "runs/run_files.h"
 
 namespace adam::app {
 
@@ -126,14 +127,14 @@ int run_race(const RaceOptions& options, std::ostream& out, std::ostream& err);
 struct ReportOptions {
   std::string run_dir;        ///< a run folder of `adam evolve`
   bool no_timelapse = false;  ///< leave out the movie of the new bests (timelapse.mp4)
-  bool no_dossiers = false;   ///< leave out the hall of fame's dossiers and race
+  int dossiers = runs::kDossiersByDefault;  ///< the hall of fame's first robots with a dossier; 0: no race
 };
 /// Writes RUN_DIR/report/index.html and its files, holding the run folder's lock.
 int run_report(const ReportOptions& options, std::ostream& out, std::ostream& err);
 /// The same without the lock, for `adam evolve`, which holds it, at the end of a run.
 /// `timelapse` and `dossiers` as in report::ReportOptions.
 int write_report(const std::string& dir, std::ostream& out, std::ostream& err, bool timelapse = true,
-                 bool dossiers = true);
+                 int dossiers = runs::kDossiersByDefault);
 
 struct ExportOptions {
   std::string robot;

@@ -4,12 +4,21 @@
 #include <unistd.h>
 
 #include <ctime>
+#include <filesystem>
+#include <system_error>
 
 namespace adam::core {
 
 int processor_count() {
   const long n = ::sysconf(_SC_NPROCESSORS_ONLN);
   return n >= 1 ? static_cast<int>(n) : 1;
+}
+
+int thread_count() {
+  std::error_code ec;
+  int n = 0;
+  for (std::filesystem::directory_iterator it("/proc/self/task", ec), end; !ec && it != end; it.increment(ec)) ++n;
+  return ec ? 0 : n;
 }
 
 Machine this_machine() {

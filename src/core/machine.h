@@ -8,6 +8,11 @@ namespace adam::core {
 /// Processors online (at least 1).
 int processor_count();
 
+/// Threads this process runs now (from /proc/self/task), 0 when that cannot be read. A
+/// fork() is safe only at 1: the child gets the calling thread alone, and a lock another
+/// thread held stays held in it forever.
+int thread_count();
+
 struct Machine {
   std::string hostname;
   int cpus = 1;

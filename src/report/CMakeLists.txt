@@ -16,6 +16,7 @@ add_library(adam_report STATIC
   dossier.cpp
   dossier_page.cpp
   dossier_subject.cpp
+  dossier_workers.cpp
   fame_films.cpp
   timelapse_film.cpp
   stage.cpp

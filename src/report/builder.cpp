@@ -1,6 +1,7 @@
 #include "report/builder.h"
 
 #include <algorithm>
+#include <map>
 
 #include "core/interrupt.h"
 #include "core/machine.h"
@@ -54,7 +55,9 @@ RunFacts run_facts(const runs::RunFolder& f) {
   return x;
 }
 
-inline constexpr int kFameShown = 5;
+inline constexpr int kFameShown = runs::kHallOfFame;
+// the race: more lanes would make each robot too small to see
+inline constexpr std::size_t kRaced = 5;
 inline constexpr std::size_t kFailuresShown = 20;
 
 using Done = core::Result<bool>;
@@ -79,6 +82,7 @@ class ReportBuilder {
     b.id = best.id;
     b.fitness = best.fitness;
     b.iteration_found = best.born;
+    b.dossier = dossier_of(best.id);
     for (const auto& found : m_run.bests())
       if (found.id == best.id) b.iteration_found = found.iteration;
     auto film = media::film_robot(best.robot, m_f.config.simulation, m_stage.folder());
@@ -92,7 +96,7 @@ class ReportBuilder {
     b.poster = b.filmstrip[b.filmstrip.size() / 2].picture;
     b.episode = film->episode;
     m_movie_seconds = static_cast<double>(film->trajectory.frames.size()) / film->trajectory.fps;
-    m_notes = film->notes;
+    m_notes.insert(m_notes.end(), film->notes.begin(), film->notes.end());
     // the run scored the robot by the least distance of its robust evaluation's episodes,
     // of which the movie is the first (the nominal one): scored again the same way, it
     // must get the same fitness
@@ -148,6 +152,7 @@ class ReportBuilder {
       card.born = ind.born;
       card.made_by = std::string(evo::operator_name(ind.op));
       card.modules = static_cast<int>(ind.robot.modules.size());
+      card.dossier = dossier_of(ind.id);
       for (const auto& v : m_f.record.hall_of_fame)
         if (v.rank == r + 1 && v.id == ind.id) {
           card.verdict = v.robust ? "robust" : "fragile";
@@ -167,18 +172,20 @@ class ReportBuilder {
     return true;
   }
 
-  // a dossier for each robot of the hall of fame shown, and their race, unless asked not to
+  // a dossier for each of the hall of fame's first robots, and their race, unless asked
+  // not to; the first step, since the dossiers' worker processes must be forked
+  // before this process draws anything
   Done films() {
-    if (!m_options.dossiers) return true;
-    auto films = film_fame(m_f, m_run.top(kFameShown), m_stage);
+    if (m_options.dossiers <= 0) return true;
+    const auto fame = m_run.top(m_options.dossiers);
+    auto films = film_fame(m_f, fame, m_stage, kRaced);
     if (!films) return films.diagnostics();
-    for (std::size_t i = 0; i < m_data.hall_of_fame.size() && i < films->dossiers.size(); ++i) {
-      m_data.hall_of_fame[i].dossier = films->dossiers[i];
-      if (m_data.hall_of_fame[i].id == m_data.best.id) m_data.best.dossier = films->dossiers[i];
-    }
+    for (std::size_t i = 0; i < fame.size(); ++i) m_dossiers[fame[i]->id] = films->dossiers[i];
     m_data.race = films->race;
     if (!films->race.empty()) m_data.downloads.push_back({films->race, films->race});
     m_notes.insert(m_notes.end(), films->notes.begin(), films->notes.end());
+    m_made_dossiers = static_cast<int>(fame.size());
+    m_dossier_workers = films->workers;
     return true;
   }
 
@@ -237,6 +244,8 @@ class ReportBuilder {
 
   double movie_seconds() const { return m_movie_seconds; }
   const core::Diagnostics& notes() const { return m_notes; }
+  int made_dossiers() const { return m_made_dossiers; }
+  int dossier_workers() const { return m_dossier_workers; }
 
  private:
   Done plot(const std::string& name, const Plot& p, const std::string& alt, Picture& into) {
@@ -252,6 +261,12 @@ class ReportBuilder {
     return m_stage.write(into.src, *png);
   }
 
+  // the robot's dossier, empty when it has none
+  std::string dossier_of(std::uint64_t id) const {
+    const auto found = m_dossiers.find(id);
+    return found == m_dossiers.end() ? std::string() : found->second;
+  }
+
   const runs::RunFolder& m_f;
   const evo::Evolution& m_run;
   const ReportStage& m_stage;
@@ -259,7 +274,10 @@ class ReportBuilder {
   const robot::Geometry m_geometry;
   const double m_seconds;  // s, the timed phase that fitness measures
   ReportData m_data;
+  std::map<std::uint64_t, std::string> m_dossiers;  // robot id -> its dossier, relative to the report
   double m_movie_seconds = 0.0;
+  int m_made_dossiers = 0;
+  int m_dossier_workers = 0;
   core::Diagnostics m_notes;
 };
 
@@ -272,7 +290,7 @@ core::Result<MadeReport> make_report(const std::string& dir, const ReportOptions
   if (!stage) return stage.diagnostics();
   ReportBuilder builder(*folder, *stage, options);
   for (Done (ReportBuilder::*step)() :
-       {&ReportBuilder::best, &ReportBuilder::robots, &ReportBuilder::films, &ReportBuilder::timelapse,
+       {&ReportBuilder::films, &ReportBuilder::best, &ReportBuilder::robots, &ReportBuilder::timelapse,
         &ReportBuilder::progress, &ReportBuilder::files, &ReportBuilder::page})
   {
     if (core::interrupted()) return core::error_at(dir, 0, 0, "interrupted: the unfinished report was removed");
@@ -280,7 +298,7 @@ core::Result<MadeReport> make_report(const std::string& dir, const ReportOptions
   }
   auto index = stage->commit();
   if (!index) return index.diagnostics();
-  return MadeReport{*index, builder.movie_seconds(), builder.notes()};
+  return MadeReport{*index, builder.movie_seconds(), builder.notes(), builder.made_dossiers(), builder.dossier_workers()};
 }
 
 }  // namespace adam::report

@@ -84,6 +84,12 @@ core::Result<bool> film(const DossierRobot& r, const sim::Trajectory& trajectory
 
 }  // namespace
 
+sim::EpisodeResult record_episode(const DossierRobot& r, sim::Trajectory& trajectory) {
+  const sim::Recording recording{kRecordFps};
+  const std::vector<std::string> paths = r.paths.empty() ? robot::default_names(r.robot) : r.paths;
+  return sim::simulate(r.robot, r.settings, sim::Condition{}, &recording, &trajectory, &paths);
+}
+
 core::Result<MadeDossier> make_dossier(const DossierRobot& r, const std::string& dir) {
   auto stage = ReportStage::open_folder(dir);
   if (!stage) return stage.diagnostics();
@@ -99,9 +105,8 @@ core::Result<MadeDossier> make_dossier(const DossierRobot& r, const std::string&
   page.paths = r.paths.empty() ? robot::default_names(r.robot) : r.paths;
   page.lineage = r.lineage;
 
-  const sim::Recording recording{kRecordFps};
   sim::Trajectory trajectory;
-  page.episode = sim::simulate(r.robot, r.settings, sim::Condition{}, &recording, &trajectory, &page.paths);
+  page.episode = record_episode(r, trajectory);
   page.gait = sim::gait_stats(trajectory);
   page.mass = trajectory.total_mass;
   page.verdict = r.verdict ? *r.verdict : measured_verdict(r.robot, r.settings, page.paths);

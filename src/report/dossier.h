@@ -13,6 +13,7 @@
 #include "core/result.h"
 #include "report/dossier_page.h"
 #include "robot/robot.h"
+#include "sim/episode.h"
 #include "sim/settings.h"
 #include "sim/trajectory.h"
 
@@ -35,6 +36,10 @@ struct MadeDossier {
   core::Diagnostics notes;  ///< warnings, e.g. that VP9 replaced H.264
   sim::Trajectory trajectory;  ///< the episode it recorded, for other films of the same robot
 };
+
+/// The episode a dossier shows: the robot simulated again under its settings and recorded
+/// 50 times a second, its modules named by their paths.
+sim::EpisodeResult record_episode(const DossierRobot& robot, sim::Trajectory& trajectory);
 
 /// Writes the dossier of `robot` into `dir` (made if missing, replaced if there).
 core::Result<MadeDossier> make_dossier(const DossierRobot& robot, const std::string& dir);

@@ -87,7 +87,7 @@ bool open_gstreamer(cv::VideoWriter& writer, const std::string& temp, const Vide
 // (mp4mux); without them the FFmpeg backend writes the same format.
 Codec h264() {
   return {"H.264", "avc1", ".mp4",
-          "x264enc speed-preset=veryfast pass=qual quantizer=23 ! video/x-h264,profile=high ! mp4mux"};
+          "x264enc speed-preset=veryfast pass=qual quantizer=23 threads=1 ! video/x-h264,profile=high ! mp4mux"};
 }
 Codec vp9() { return {"VP9", "VP90", ".webm", ""}; }
 

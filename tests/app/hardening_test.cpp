@@ -5,8 +5,13 @@
 #include <gtest/gtest.h>
 #include <signal.h>
 
+#include <algorithm>
 #include <chrono>
+#include <fstream>
+#include <iterator>
+#include <string>
 #include <thread>
+#include <vector>
 
 #include "support/cli_run.h"
 #include "support/run_folder.h"
@@ -35,6 +40,21 @@ class Hardening : public ::testing::Test {
   TempDir tmp;
   std::string robot;
 };
+
+// the processes (but zombies) whose command line holds `words`, its spaces as the NULs
+// that separate arguments
+std::vector<int> processes_running(std::string words) {
+  std::replace(words.begin(), words.end(), ' ', '\0');
+  std::vector<int> out;
+  for (const auto& e : fs::directory_iterator("/proc")) {
+    const std::string name = e.path().filename();
+    if (name.find_first_not_of("0123456789") != std::string::npos) continue;
+    std::ifstream in(e.path() / "cmdline");
+    const std::string line((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    if (line.find(words) != std::string::npos) out.push_back(std::stoi(name));
+  }
+  return out;
+}
 
 TEST_F(Hardening, NoCommandWritesOverItsOwnInput) {
   const std::string before = read_file(robot);
@@ -249,13 +269,20 @@ TEST_F(RunFolders, AnInterruptedReportLeavesNoHalfReport) {
   config.replace(config.find("iterations = 6"), 14, "iterations = 0");
   const std::string dir = finished_run("a", config);
   const pid_t pid = start_adam({"report", dir}, tmp / "report.log");
-  for (int i = 0; i < 6000 && !fs::exists(dir + "/.report-partial/frames/frame_0000.png"); ++i)
+  // the report's first step: the dossiers, whose workers are killed when it is interrupted
+  for (int i = 0; i < 6000 && !fs::exists(dir + "/.report-partial/dossiers"); ++i)
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
   kill(pid, SIGINT);
   EXPECT_EQ(wait_adam(pid), 130) << read_file(tmp / "report.log");
   EXPECT_NE(read_file(tmp / "report.log").find("interrupted"), std::string::npos) << read_file(tmp / "report.log");
   EXPECT_FALSE(fs::exists(dir + "/.report-partial"));
   EXPECT_FALSE(fs::exists(dir + "/report"));
+  // and no worker outlives it
+  const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(5);
+  while (!processes_running("report " + dir).empty() && std::chrono::steady_clock::now() < until)
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  EXPECT_EQ(processes_running("report " + dir), std::vector<int>{});
 }
 
 TEST_F(RunFolders, AFolderWithOtherFilesIsNotCalledARun) {

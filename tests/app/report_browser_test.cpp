@@ -114,7 +114,7 @@ TEST_F(ReportInBrowser, PlaysTheMovieAndShowsEveryPicture) {
   EXPECT_EQ(p.video_width, 640) << p.raw;
   testing::XmlDocument doc(testing::read_file(report + "/index.html"));
   EXPECT_EQ(p.images.size(), doc.count("//img")) << p.raw;
-  EXPECT_EQ(p.images.size(), 20u) << "5 plots, 8 frames, 2 baselines, 5 of the hall of fame";
+  EXPECT_EQ(p.images.size(), 23u) << "5 plots, 8 frames, 2 baselines, the 8 of the hall of fame";
   for (const auto& [width, src] : p.images) EXPECT_GT(width, 0) << src << " did not load";
 }
 

@@ -9,6 +9,8 @@
 #include <sstream>
 
 #include "app/commands.h"
+#include "core/machine.h"
+#include "support/cli_run.h"
 #include "support/mp4_boxes.h"
 #include "support/report_run.h"
 #include "support/video_probe.h"
@@ -172,17 +174,21 @@ TEST_F(ReportRun, ShowsTheRunsRobots) {
   EXPECT_NE(script.find("robot best_" + best), std::string::npos);
   EXPECT_EQ(doc.values("//figure[@class='script']/pre").at(0), script);
 
-  // the hall of fame: the run's top five, in order
+  // the hall of fame: the whole of hall_of_fame/, in order, the first five with a dossier
   std::vector<std::string> fame_files;
   for (const auto& e : fs::directory_iterator(dir + "/hall_of_fame")) fame_files.push_back(e.path().filename());
   std::sort(fame_files.begin(), fame_files.end());
+  ASSERT_GT(fame_files.size(), 5u) << "the test run's hall of fame is too small to show the dossiers' limit";
   const auto fame = doc.values("//section[@id='fame']//h3");
-  ASSERT_EQ(fame.size(), 5u);
+  ASSERT_EQ(fame.size(), fame_files.size());
   for (std::size_t i = 0; i < fame.size(); ++i) {
     const std::string id = std::to_string(std::stoi(fame_files[i].substr(fame_files[i].find("_id") + 3)));
     EXPECT_EQ(fame[i], "#" + std::to_string(i + 1) + " robot " + id);
+    const std::size_t links = doc.count("//section[@id='fame']//li[" + std::to_string(i + 1) +
+                                        "]//a[@href='dossiers/" + id + "/index.html']");
+    EXPECT_EQ(links, i < 5 ? 1u : 0u) << "robot " << id;
   }
-  EXPECT_EQ(doc.count("//section[@id='fame']//img"), 5u);
+  EXPECT_EQ(doc.count("//section[@id='fame']//img"), fame_files.size());
 
   // the baselines with the distances the run measured
   const auto distances = doc.values("//section[@id='baselines']//p[@class='big']");
@@ -272,13 +278,50 @@ TEST_F(ReportRun, NoTimelapseLeavesItOut) {
 TEST_F(ReportRun, NoDossiersLeavesOutTheDossiersAndTheRace) {
   const std::string copy = copy_without_report();
   std::ostringstream out, err;
-  ASSERT_EQ(run_report({copy, true, true}, out, err), kExitOk) << err.str();
+  ASSERT_EQ(run_report({copy, true, 0}, out, err), kExitOk) << err.str();
   EXPECT_FALSE(fs::exists(copy + "/report/dossiers"));
   EXPECT_FALSE(fs::exists(copy + "/report/race.mp4"));
   EXPECT_TRUE(fs::exists(copy + "/report/best.mp4"));
   const XmlDocument page(read_file(copy + "/report/index.html"));
   EXPECT_EQ(page.count("//a[contains(@href, 'dossiers/')]"), 0u);
   EXPECT_GE(page.count("//section[@id='fame']//img"), 1u) << "the hall of fame is still shown, as stills";
+}
+
+// the dossiers a report makes in its worker processes are those `adam inspect` makes in
+// its own process, file for file
+TEST_F(ReportRun, DossiersFromTheWorkersAreThoseOfAdamInspect) {
+  const std::string copy = copy_without_report();
+  std::ostringstream out, err;
+  ASSERT_EQ(run_report({copy, true, 2}, out, err), kExitOk) << err.str();
+  if (core::processor_count() > 1) {
+    EXPECT_NE(out.str().find("2 dossiers in " + std::to_string(core::processor_count()) + " worker processes"),
+              std::string::npos)
+        << out.str();
+  }
+  const XmlDocument page(read_file(copy + "/report/index.html"));
+  const auto links = page.values("//section[@id='fame']//a[contains(@href, 'dossiers/')]/@href");
+  ASSERT_EQ(links.size(), 2u);
+  EXPECT_TRUE(fs::exists(copy + "/report/race.mp4"));
+  for (const std::string& link : links) {
+    const std::string id = link.substr(9, link.find('/', 9) - 9);
+    const std::string alone = copies.back() + "/alone_" + id;
+    const auto inspected = testing::run_cli({"inspect", copy, "--id", id, "--out", alone});
+    ASSERT_EQ(inspected.code, kExitOk) << inspected.err;
+    const std::string made = copy + "/report/dossiers/" + id;
+    for (const char* file : {"trajectory.csv", "robot.adam", "episode.js", "gait.svg"})
+      EXPECT_EQ(read_file(made + "/" + file), read_file(alone + "/" + file)) << id << " " << file;
+    for (const char* movie : {"views.mp4", "chase.mp4", "side.mp4", "top.mp4"})
+      EXPECT_GT(fs::file_size(made + "/" + movie), 10000u) << id << " " << movie;
+  }
+}
+
+TEST_F(ReportCommand, DossiersOutOfRangeAreAUsageError) {
+  const auto many = testing::run_cli({"report", copy, "--dossiers", "11"});
+  EXPECT_EQ(many.code, 2);
+  EXPECT_NE(many.err.find("--dossiers"), std::string::npos) << many.err;
+  const auto both = testing::run_cli({"report", copy, "--dossiers", "3", "--no-dossiers"});
+  EXPECT_EQ(both.code, 2);
+  EXPECT_NE(both.err.find("excludes"), std::string::npos) << both.err;
 }
 
 }  // namespace

@@ -1,0 +1,48 @@
+#pragma once
+// The dossiers of a run's robots, made in worker processes (farm/worker_pool.h), one per
+// processor. A dossier is CPU-bound drawing and encoding; llvmpipe's and x264's own threads
+// give one dossier about 1.4 processors, with much of it spent waiting on each other. So
+// each worker draws single-threaded (LP_NUM_THREADS=0, unless the caller set it), and two
+// workers on two cores make dossiers 2.8x as fast as one process alone
+// (tests/bench/dossier.sh).
+//
+// NOTE: the workers are forks of this process, so they must be started before it draws
+// anything or starts any thread (start() declines otherwise).
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/result.h"
+#include "farm/worker_pool.h"
+#include "report/dossier.h"
+#include "runs/run_folder.h"
+
+namespace adam::report {
+
+struct DossierJob {
+  std::uint64_t id = 0;  ///< a robot of the run
+  std::string dir;       ///< where its dossier goes
+};
+
+class DossierWorkers {
+ public:
+  /// Workers for dossiers of the run in `folder`, one per processor; null when there is a
+  /// single processor or this process runs more than one thread.
+  static std::unique_ptr<DossierWorkers> start(const runs::RunFolder& folder);
+
+  /// Each job's dossier, as make_run_dossier makes it, but without the recorded trajectory
+  /// (it stays in the worker). Stops early, the jobs not done failing, on an interrupt.
+  std::vector<core::Result<MadeDossier>> make(const std::vector<DossierJob>& jobs);
+
+  int workers() const { return m_pool.workers(); }
+
+  /// `workers` processes, each holding a copy of `folder`; throws as WorkerPool does.
+  DossierWorkers(const runs::RunFolder& folder, int workers);
+
+ private:
+  farm::WorkerPool m_pool;
+};
+
+}  // namespace adam::report

@@ -1,0 +1,92 @@
+// The pool beneath the evolution's ProcessPool, as the report's dossiers use it: jobs and
+// replies as bytes, state that stays in the worker, and a run that can be stopped.
+
+#include "farm/worker_pool.h"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <cstdlib>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "core/machine.h"
+
+namespace adam::farm {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+TEST(WorkerPool, EveryJobGetsItsOwnReplyInOrder) {
+  WorkerPool pool([](std::string_view job) { return "done " + std::string(job); }, {2, 10.0});
+  std::vector<std::string> jobs;
+  for (int i = 0; i < 7; ++i) jobs.push_back(std::string(static_cast<std::size_t>(i), 'x') + std::to_string(i));
+  jobs.push_back("");  // an empty job and an empty reply are bytes like any others
+  const auto replies = pool.run(jobs);
+  ASSERT_EQ(replies.size(), jobs.size());
+  for (std::size_t i = 0; i < jobs.size(); ++i) {
+    EXPECT_EQ(replies[i].failure, "");
+    EXPECT_EQ(replies[i].bytes, "done " + jobs[i]);
+  }
+}
+
+TEST(WorkerPool, WhatAWorkerChangesStaysInTheWorker) {
+  WorkerPool pool(
+      [](std::string_view) {
+        ::setenv("ADAM_WORKER_POOL_TEST", "set in a worker", 1);
+        return std::to_string(::getpid());
+      },
+      {1, 10.0});
+  const auto replies = pool.run({"a"});
+  ASSERT_EQ(replies.at(0).failure, "");
+  EXPECT_NE(replies[0].bytes, std::to_string(::getpid()));
+  EXPECT_EQ(std::getenv("ADAM_WORKER_POOL_TEST"), nullptr);
+}
+
+TEST(WorkerPool, AStopEndsTheRunAtOnceAndFailsWhatIsNotDone) {
+  WorkerPool pool(
+      [](std::string_view job) {
+        if (job == "slow") ::sleep(60);
+        return std::string(job);
+      },
+      {2, 100.0});
+  const auto start = Clock::now();
+  std::atomic<int> asked{0};
+  const auto replies = pool.run({"slow", "slow", "slow", "slow"}, [&] { return ++asked > 3; });
+  const double took = std::chrono::duration<double>(Clock::now() - start).count();
+  EXPECT_LT(took, 10.0) << "the workers were waited for instead of stopped";
+  ASSERT_EQ(replies.size(), 4u);
+  for (const auto& r : replies) EXPECT_EQ(r.failure, "interrupted");
+  EXPECT_EQ(pool.lost_workers(), 2);
+  // the pool serves again, with new workers
+  const auto again = pool.run({"fast"});
+  EXPECT_EQ(again.at(0).bytes, "fast");
+}
+
+TEST(WorkerPool, ARunNeverStoppedIsTheRunWithoutAStop) {
+  WorkerPool pool([](std::string_view job) { return std::string(job) + "!"; }, {2, 10.0});
+  const auto replies = pool.run({"a", "b", "c"}, [] { return false; });
+  for (std::size_t i = 0; i < replies.size(); ++i) EXPECT_EQ(replies[i].bytes, std::string(1, "abc"[i]) + "!");
+}
+
+// the precondition of a safe fork, as the report checks it before starting workers
+TEST(WorkerPool, ThreadCountSeesEveryThreadOfThisProcess) {
+  EXPECT_EQ(core::thread_count(), 1);
+  std::atomic<bool> done{false};
+  std::thread other([&] {
+    while (!done) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  });
+  EXPECT_EQ(core::thread_count(), 2);
+  done = true;
+  other.join();
+  // a joined thread may linger in /proc for a moment while the kernel reaps it
+  const auto until = Clock::now() + std::chrono::seconds(5);
+  while (core::thread_count() != 1 && Clock::now() < until) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  EXPECT_EQ(core::thread_count(), 1);
+}
+
+}  // namespace
+}  // namespace adam::farm
