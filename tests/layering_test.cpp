@@ -28,7 +28,7 @@ const std::map<std::string, std::set<std::string>> kAllowed = {
     {"media", {"render", "video", "sim", "robot", "core"}},
     {"runs", {"script", "sim", "evo", "farm", "robot", "core"}},
     {"interop", {"sim", "robot", "core"}},
-    {"report", {"runs", "media", "render", "video", "stats", "sim", "evo", "robot", "core"}},
+    {"report", {"runs", "media", "render", "video", "stats", "sim", "evo", "farm", "robot", "core"}},
     {"app", {"report", "runs", "interop", "render", "script", "sim", "robot", "core"}},
 };
 

@@ -2,6 +2,8 @@
 
 #include <filesystem>
 
+#include "video/video_writer.h"
+
 namespace adam::media {
 
 namespace fs = std::filesystem;
@@ -27,7 +29,7 @@ core::Result<Film> film_robot(const robot::Robot& robot, const sim::Settings& se
                                             std::to_string(kFilmstripFrames) + " stills");
 
   film.movie = fs::path(movie->path).filename().string();
-  film.movie_type = fs::path(movie->path).extension() == ".webm" ? "video/webm" : "video/mp4";
+  film.movie_type = video::mime_type(movie->path);
   film.notes = movie->notes;
   for (const Still& s : movie->stills)
     film.filmstrip.push_back({"frames/" + fs::path(s.path).filename().string(), s.time});

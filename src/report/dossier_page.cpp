@@ -6,6 +6,7 @@
 #include "report/detail/page_data.h"
 #include "report/format.h"
 #include "robot/module_rows.h"
+#include "video/video_writer.h"
 
 namespace adam::report {
 
@@ -25,6 +26,7 @@ Data movie(const DossierMovie& m) {
   Data d;
   d.set("src", m.src);
   d.set("label", m.label);
+  d.set("type", video::mime_type(m.src));
   d.set("width", std::to_string(m.width));
   d.set("height", std::to_string(m.height));
   return d;

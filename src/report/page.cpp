@@ -6,6 +6,7 @@
 #include "core/numbers.h"
 #include "report/detail/page_data.h"
 #include "report/format.h"
+#include "video/video_writer.h"
 
 namespace adam::report {
 
@@ -234,7 +235,9 @@ core::Result<std::string> render_page(std::string_view page_template, const Repo
   d.set("has_race", !r.race.empty());
   d.set("has_timelapse", !r.timelapse.empty());
   d.set("timelapse", r.timelapse);
+  d.set("timelapse_type", video::mime_type(r.timelapse));
   d.set("race", r.race);
+  d.set("race_type", video::mime_type(r.race));
   d.set("lineage", lineage(r));
   d.set("lineage_steps", std::to_string(r.lineage.empty() ? 0 : r.lineage.size() - 1));
   d.set("lineage_plot", picture(r.lineage_plot));

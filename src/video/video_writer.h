@@ -30,6 +30,10 @@ struct Codec {
 Codec h264();
 Codec vp9();   ///< VP90 in .webm
 
+/// The MIME type of a movie by its file name, for a page's <source type>: "video/webm" for
+/// .webm, else "video/mp4".
+std::string mime_type(const std::string& path);
+
 struct VideoDef {
   int width = 640;     ///< px, even, in [core::kMinImageSide, core::kMaxImageSide]
   int height = 480;    ///< px, even, in [core::kMinImageSide, core::kMaxImageSide]

@@ -55,6 +55,8 @@ void expect_self_contained(const std::string& folder) {
     EXPECT_TRUE(fs::is_regular_file(folder + "/" + ref)) << ref;
   }
   for (const char* movie : {"views.mp4", "chase.mp4", "side.mp4", "top.mp4"}) {
+    EXPECT_EQ(doc.values(std::string("//source[@src='") + movie + "']/@type"), std::vector<std::string>{"video/mp4"})
+        << movie;
     const std::string boxes = testing::box_types(testing::mp4_top_level_boxes(folder + "/" + movie));
     ASSERT_NE(boxes.find("moov"), std::string::npos) << movie << ": " << boxes;
     EXPECT_LT(boxes.find("moov"), boxes.find("mdat")) << movie << ": " << boxes;

@@ -3,10 +3,17 @@
 // oscillators and servo each step, read back from the exported file's custom data, for
 // the same settling and timed phases. Prints one Markdown row per robot with both
 // distances and their ratio.
-//   bench_mujoco_crosscheck [--config C.toml] ROBOT.adam...
+// With --speed, each engine also runs every episode three times and the row gets the
+// fastest as a real-time factor (simulated seconds per wall second) and their ratio: the
+// peer benchmark at matched step. Adam's time is its whole episode (the world built from
+// the robot, every step with its controllers and checks); MuJoCo's is mj_makeData and
+// every step with the same control law, but not the parsing and compiling of the MJCF.
+// --random N adds a random valid robot of N modules (a fixed seed per N).
+//   bench_mujoco_crosscheck [--config C.toml] [--speed] [--random N]... [ROBOT.adam...]
 
 #include <mujoco/mujoco.h>
 
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -17,6 +24,7 @@
 #include "core/files.h"
 #include "core/limits.h"
 #include "core/numbers.h"
+#include "evo/random_robot.h"
 #include "interop/formats.h"
 #include "interop/servo.h"
 #include "runs/config.h"
@@ -29,12 +37,17 @@ namespace {
 using namespace adam;
 
 std::vector<std::string> g_warnings;
+using Clock = std::chrono::steady_clock;
+constexpr int kTimedRepeats = 3;
 
 struct MujocoRun {
   double distance = 0.0;  ///< m, horizontal COM displacement over the timed phase
   double dx = 0.0, dy = 0.0;
+  double seconds = 0.0;   ///< wall time of the episode's data and steps
   std::string problem;    ///< why the run is not to be trusted, if it is not
 };
+
+double since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
 std::vector<double> numeric(const mjModel* m, const std::string& name) {
   const int id = mj_name2id(m, mjOBJ_NUMERIC, name.c_str());
@@ -73,6 +86,7 @@ MujocoRun run_mujoco(const std::string& xml) {
     r.problem = "MuJoCo: " + error;
     return r;
   }
+  const auto start = Clock::now();
   mjData* d = mj_makeData(m);
   const auto phases = numeric(m, "phases");
   const auto s = numeric(m, "servo");
@@ -102,6 +116,7 @@ MujocoRun run_mujoco(const std::string& xml) {
   }
   double x1 = 0, y1 = 0;
   com(m, d, x1, y1);
+  r.seconds = since(start);
   r.dx = x1 - x0;
   r.dy = y1 - y0;
   r.distance = std::hypot(r.dx, r.dy);
@@ -116,18 +131,39 @@ MujocoRun run_mujoco(const std::string& xml) {
 
 std::string fixed(double v, int decimals = 3) { return core::format_fixed(v, decimals); }
 
+robot::Robot random_robot(int modules) {
+  evo::Config config;
+  config.max_modules = modules;
+  config.max_random_modules = modules;
+  config.min_random_modules = modules;
+  core::Rng rng(1000 + static_cast<std::uint64_t>(modules));
+  robot::Robot r = evo::random_robot(rng, config);
+  r.name = "random" + std::to_string(modules);
+  return r;
+}
+
+struct Subject {
+  std::string name;
+  robot::Robot robot;
+  std::vector<std::string> paths;
+};
+
 }  // namespace
 
 int main(int argc, char** argv) {
   std::string config_path;
   std::vector<std::string> robots;
+  std::vector<int> random_sizes;
+  bool speed = false;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--config" && i + 1 < argc) config_path = argv[++i];
+    else if (a == "--random" && i + 1 < argc) random_sizes.push_back(std::atoi(argv[++i]));
+    else if (a == "--speed") speed = true;
     else robots.push_back(a);
   }
-  if (robots.empty()) {
-    std::fprintf(stderr, "usage: bench_mujoco_crosscheck [--config C.toml] ROBOT.adam...\n");
+  if (robots.empty() && random_sizes.empty()) {
+    std::fprintf(stderr, "usage: bench_mujoco_crosscheck [--config C.toml] [--speed] [--random N]... [ROBOT.adam...]\n");
     return 2;
   }
   mju_user_warning = [](const char* text) { g_warnings.emplace_back(text); };
@@ -137,9 +173,11 @@ int main(int argc, char** argv) {
     return 1;
   }
   const sim::Settings& settings = config->simulation;
-  std::printf("| robot | modules | Adam (ODE) m | MuJoCo m | MuJoCo / Adam | heading difference | notes |\n");
-  std::printf("|---|---|---|---|---|---|---|\n");
+  std::printf("| robot | modules | Adam (ODE) m | MuJoCo m | MuJoCo / Adam | heading difference |%s notes |\n",
+              speed ? " Adam x real time | MuJoCo x real time | Adam / MuJoCo speed |" : "");
+  std::printf("|---|---|---|---|---|---|%s---|\n", speed ? "---|---|---|" : "");
   int failures = 0;
+  std::vector<Subject> subjects;
   for (const auto& file : robots) {
     const auto text = core::read_text_file(file, core::kMaxScriptBytes);
     auto loaded = text ? script::load(*text, file, {settings.cube_size, settings.cube_mass})
@@ -149,24 +187,42 @@ int main(int argc, char** argv) {
       ++failures;
       continue;
     }
-    const auto xml = interop::export_robot(interop::Format::mjcf, loaded->robot, loaded->paths, settings);
+    subjects.push_back({file.substr(file.find_last_of('/') + 1), loaded->robot, loaded->paths});
+  }
+  for (const int n : random_sizes) subjects.push_back({"random, " + std::to_string(n) + " modules", random_robot(n), {}});
+  for (const Subject& subject : subjects) {
+    const std::vector<std::string> paths = subject.paths.empty() ? robot::default_names(subject.robot) : subject.paths;
+    const auto xml = interop::export_robot(interop::Format::mjcf, subject.robot, paths, settings);
     if (!xml) {
       std::fputs(core::format_all(xml.diagnostics()).c_str(), stderr);
       ++failures;
       continue;
     }
-    const sim::EpisodeResult adam = sim::simulate(loaded->robot, settings);
-    const MujocoRun mj = run_mujoco(*xml);
+    auto start = Clock::now();
+    const sim::EpisodeResult adam = sim::simulate(subject.robot, settings);
+    double adam_seconds = since(start);
+    MujocoRun mj = run_mujoco(*xml);
+    for (int k = 1; speed && k < kTimedRepeats; ++k) {
+      start = Clock::now();
+      (void)sim::simulate(subject.robot, settings);
+      adam_seconds = std::min(adam_seconds, since(start));
+      mj.seconds = std::min(mj.seconds, run_mujoco(*xml).seconds);
+    }
     std::string notes = mj.problem;
     if (adam.stop != sim::Stop::completed) notes += "Adam stopped: " + adam.reason;
     const double ax = adam.final_com.x() - adam.start_com.x();
     const double ay = adam.final_com.y() - adam.start_com.y();
     const double heading = std::abs(std::remainder(std::atan2(mj.dy, mj.dx) - std::atan2(ay, ax), 2 * core::kPi));
-    const std::string name = file.substr(file.find_last_of('/') + 1);
-    std::printf("| %s | %zu | %s | %s | %s | %s° | %s |\n", name.c_str(), loaded->robot.modules.size(),
+    std::string timing;
+    if (speed) {
+      const double simulated = settings.settle + settings.seconds;
+      timing = " " + fixed(simulated / adam_seconds, 0) + " | " + fixed(simulated / mj.seconds, 0) + " | " +
+               fixed(mj.seconds / adam_seconds, 2) + " |";
+    }
+    std::printf("| %s | %zu | %s | %s | %s | %s° |%s %s |\n", subject.name.c_str(), subject.robot.modules.size(),
                 fixed(adam.distance).c_str(), fixed(mj.distance).c_str(),
                 adam.distance > 0 ? fixed(mj.distance / adam.distance, 2).c_str() : "-",
-                fixed(core::rad_to_deg(heading), 0).c_str(), notes.c_str());
+                fixed(core::rad_to_deg(heading), 0).c_str(), timing.c_str(), notes.c_str());
   }
   return failures == 0 ? 0 : 1;
 }

@@ -185,6 +185,20 @@ TEST(Page, ABrokenTemplateIsADiagnostic) {
   EXPECT_NE(core::format_all(html.diagnostics()).find("report template"), std::string::npos);
 }
 
+// a movie that fell back to VP9 (.webm) is announced as what it is, or browsers skip it
+TEST(Page, EachMovieIsAnnouncedWithItsOwnType) {
+  ReportData d = sample();
+  d.timelapse = "timelapse.webm";
+  d.race = "race.mp4";
+  d.best.movie = "best.webm";
+  d.best.movie_type = "video/webm";
+  XmlDocument doc(render(d), "index.html");
+  ASSERT_TRUE(doc.ok()) << doc.error();
+  EXPECT_EQ(doc.values("//source[@src='timelapse.webm']/@type"), std::vector<std::string>{"video/webm"});
+  EXPECT_EQ(doc.values("//source[@src='race.mp4']/@type"), std::vector<std::string>{"video/mp4"});
+  EXPECT_EQ(doc.values("//source[@src='best.webm']/@type"), std::vector<std::string>{"video/webm"});
+}
+
 TEST(Page, TheTaskSaysWhatWasMeasured) {
   sim::Settings s;
   s.seconds = 6.0;
