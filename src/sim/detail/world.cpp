@@ -58,7 +58,10 @@ World::World(const robot::Robot& robot, const robot::Assembly& assembly, const S
   dWorldSetContactMaxCorrectingVel(m_world, kMaxCorrectingVelocity);
   dWorldSetQuickStepNumIterations(m_world, settings.solver_iterations);
   dWorldSetAutoDisableFlag(m_world, 0);
-  m_space = dHashSpaceCreate(nullptr);
+  // every pair of boxes tested, in the order they were made: for a robot's few dozen boxes
+  // that costs less than ODE's hash space (1.4-1.7x faster steps from 10 to 100 modules,
+  // tests/bench/scaling_bench.cpp), and the pairs come in a fixed order
+  m_space = dSimpleSpaceCreate(nullptr);
   m_contact_group = dJointGroupCreate(0);
 
   const BodyPlan plan = plan_bodies(robot);
