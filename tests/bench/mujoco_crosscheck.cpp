@@ -3,7 +3,7 @@
 // oscillators and servo each step, read back from the exported file's custom data, for
 // the same settling and timed phases. Prints one Markdown row per robot with both
 // distances and their ratio.
-// With --speed, each engine also runs every episode three times and the row gets the
+// With --speed, each engine also runs every episode five times, one after the other, and the row gets the
 // fastest as a real-time factor (simulated seconds per wall second) and their ratio: the
 // peer benchmark at matched step. Adam's time is its whole episode (the world built from
 // the robot, every step with its controllers and checks); MuJoCo's is mj_makeData and
@@ -38,7 +38,7 @@ using namespace adam;
 
 std::vector<std::string> g_warnings;
 using Clock = std::chrono::steady_clock;
-constexpr int kTimedRepeats = 3;
+constexpr int kTimedRepeats = 5;
 
 struct MujocoRun {
   double distance = 0.0;  ///< m, horizontal COM displacement over the timed phase
