@@ -69,7 +69,13 @@ bool read_exact(int fd, char* data, std::size_t size) {
     if (size > kMaxFrame) ::_exit(3);
     std::string frame(size, '\0');
     if (!read_exact(fd, frame.data(), size)) ::_exit(0);
-    if (!send_frame(fd, fn(frame))) ::_exit(0);
+    std::string reply;
+    try {
+      reply = fn(frame);
+    } catch (...) {
+      ::_exit(4);  // never unwind into the caller's code, which this copy of it must not run
+    }
+    if (!send_frame(fd, reply)) ::_exit(0);
   }
 }
 

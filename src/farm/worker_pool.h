@@ -39,7 +39,8 @@ struct PoolOptions {
 };
 
 /// What a worker does with a job: its reply. It runs in the worker's process, so what it
-/// changes there (globals, the environment) stays there.
+/// changes there (globals, the environment) stays there; an exception it lets out ends the
+/// worker (exit status 4), and the job fails with "worker crashed (exit status 4)".
 using Serve = std::function<std::string(std::string_view job)>;
 
 /// A job's outcome: its reply, or why the worker gave none.

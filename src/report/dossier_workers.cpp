@@ -47,8 +47,8 @@ core::Diagnostics read_diagnostics(core::ByteReader& in) {
   return all;
 }
 
-// the worker's side: a job is "ID DIR", its reply the dossier's numbers and notes, or why
-// it failed
+// the worker's side: a job is the robot's id and the dossier's folder, its reply the
+// dossier's numbers and notes, or why it failed
 std::string serve(const runs::RunFolder& folder, std::string_view job) {
   ::setenv("LP_NUM_THREADS", "0", 0);  // before the worker's first drawing creates llvmpipe
   core::ByteReader in(job);

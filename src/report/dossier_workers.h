@@ -1,10 +1,10 @@
 #pragma once
 // The dossiers of a run's robots, made in worker processes (farm/worker_pool.h), one per
-// processor. A dossier is CPU-bound drawing and encoding; llvmpipe's and x264's own threads
-// give one dossier about 1.4 processors, with much of it spent waiting on each other. So
-// each worker draws single-threaded (LP_NUM_THREADS=0, unless the caller set it), and two
-// workers on two cores make dossiers 2.8x as fast as one process alone
-// (tests/bench/dossier.sh).
+// processor. A dossier is CPU-bound drawing and encoding; llvmpipe's own threads keep one
+// dossier at about 1.4 of 2 processors, and spend part of that waiting on each other. So
+// each worker draws single-threaded (LP_NUM_THREADS=0, unless the caller set it): on 2
+// cores, five dossiers took 1.13-1.35x less time than one after the other in one process
+// (tests/bench/dossier.sh, docs/performance.md).
 //
 // NOTE: the workers are forks of this process, so they must be started before it draws
 // anything or starts any thread (start() declines otherwise).

@@ -30,6 +30,7 @@ std::vector<core::Result<MadeDossier>> make_dossiers(const runs::RunFolder& fold
     }
     auto robot = run_robot(folder, job.id);
     made.emplace_back(robot ? make_dossier(*robot, job.dir) : core::Result<MadeDossier>(robot.diagnostics()));
+    if (!made.back()) break;  // the report fails with it
   }
   return made;
 }

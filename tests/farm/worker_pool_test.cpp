@@ -9,6 +9,7 @@
 #include <atomic>
 #include <chrono>
 #include <cstdlib>
+#include <stdexcept>
 #include <string>
 #include <thread>
 #include <vector>
@@ -70,6 +71,20 @@ TEST(WorkerPool, ARunNeverStoppedIsTheRunWithoutAStop) {
   WorkerPool pool([](std::string_view job) { return std::string(job) + "!"; }, {2, 10.0});
   const auto replies = pool.run({"a", "b", "c"}, [] { return false; });
   for (std::size_t i = 0; i < replies.size(); ++i) EXPECT_EQ(replies[i].bytes, std::string(1, "abc"[i]) + "!");
+}
+
+TEST(WorkerPool, AnExceptionEndsTheWorkerAndNotTheCaller) {
+  WorkerPool pool(
+      [](std::string_view job) -> std::string {
+        if (job == "throw") throw std::runtime_error("bad job");
+        return std::string(job);
+      },
+      {1, 10.0});
+  const auto replies = pool.run({"a", "throw", "b"});
+  EXPECT_EQ(replies[0].bytes, "a");
+  EXPECT_EQ(replies[1].failure, "worker crashed (exit status 4)");
+  EXPECT_EQ(replies[2].bytes, "b");
+  EXPECT_EQ(pool.lost_workers(), 1);
 }
 
 // the precondition of a safe fork, as the report checks it before starting workers
