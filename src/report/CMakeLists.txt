@@ -33,6 +33,7 @@ adam_embed_text(adam_report ${CMAKE_CURRENT_BINARY_DIR}/templates_embedded.cpp r
   adam::report::embedded_templates
   ${PROJECT_SOURCE_DIR}/templates/report.html ${PROJECT_SOURCE_DIR}/templates/summary.html
   ${PROJECT_SOURCE_DIR}/templates/dossier.html
+  ${PROJECT_SOURCE_DIR}/templates/page_head.html ${PROJECT_SOURCE_DIR}/templates/headline_list.html
   ${PROJECT_SOURCE_DIR}/templates/style.css ${PROJECT_SOURCE_DIR}/templates/replay.html
   ${PROJECT_SOURCE_DIR}/templates/replay.js)
 

@@ -131,6 +131,7 @@ Data modules(const DossierPage& p) {
 
 std::string render_dossier_page(std::string_view page_template, const DossierPage& p) {
   Data d;
+  detail::add_partials(d);
   d.set("name", p.name);
   d.set("source", p.source);
   d.set("generator", p.generator);

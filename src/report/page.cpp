@@ -218,6 +218,7 @@ core::Result<std::string> render_page(std::string_view page_template, const Repo
   if (!page.is_valid()) return core::error_at("report template", 0, 0, page.error_message());
 
   Data d;
+  detail::add_partials(d);
   d.set("name", r.run.name);
   d.set("seed", std::to_string(r.run.seed));
   d.set("task", task_text(r.settings));

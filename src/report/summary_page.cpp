@@ -155,6 +155,7 @@ core::Result<std::string> render_summary_page(std::string_view page_template, co
   kainjow::mustache::mustache page{std::string(page_template)};
   if (!page.is_valid()) return core::error_at("summary template", 0, 0, page.error_message());
   Data d;
+  detail::add_partials(d);
   d.set("title", s.title);
   d.set("task", s.task);
   d.set("stylesheet", s.stylesheet);

@@ -24,13 +24,13 @@
 #include "core/files.h"
 #include "core/limits.h"
 #include "core/numbers.h"
-#include "evo/random_robot.h"
 #include "interop/formats.h"
 #include "interop/servo.h"
 #include "runs/config.h"
 #include "script/script.h"
 #include "sim/controller.h"
 #include "sim/episode.h"
+#include "support/sized_robot.h"
 
 namespace {
 
@@ -131,17 +131,6 @@ MujocoRun run_mujoco(const std::string& xml) {
 
 std::string fixed(double v, int decimals = 3) { return core::format_fixed(v, decimals); }
 
-robot::Robot random_robot(int modules) {
-  evo::Config config;
-  config.max_modules = modules;
-  config.max_random_modules = modules;
-  config.min_random_modules = modules;
-  core::Rng rng(1000 + static_cast<std::uint64_t>(modules));
-  robot::Robot r = evo::random_robot(rng, config);
-  r.name = "random" + std::to_string(modules);
-  return r;
-}
-
 struct Subject {
   std::string name;
   robot::Robot robot;
@@ -189,7 +178,8 @@ int main(int argc, char** argv) {
     }
     subjects.push_back({file.substr(file.find_last_of('/') + 1), loaded->robot, loaded->paths});
   }
-  for (const int n : random_sizes) subjects.push_back({"random, " + std::to_string(n) + " modules", random_robot(n), {}});
+  for (const int n : random_sizes)
+    subjects.push_back({"random, " + std::to_string(n) + " modules", testing::sized_robot(n), {}});
   for (const Subject& subject : subjects) {
     const std::vector<std::string> paths = subject.paths.empty() ? robot::default_names(subject.robot) : subject.paths;
     const auto xml = interop::export_robot(interop::Format::mjcf, subject.robot, paths, settings);

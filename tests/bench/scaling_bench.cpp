@@ -7,29 +7,16 @@
 
 #include <benchmark/benchmark.h>
 
-#include "core/rng.h"
-#include "evo/config.h"
-#include "evo/random_robot.h"
 #include "sim/episode.h"
+#include "support/sized_robot.h"
 
 namespace {
 
 using namespace adam;
 
-robot::Robot robot_of(int modules) {
-  evo::Config config;
-  config.max_modules = modules;
-  config.max_random_modules = modules;
-  config.min_random_modules = modules;
-  core::Rng rng(1000 + static_cast<std::uint64_t>(modules));
-  robot::Robot r = evo::random_robot(rng, config);
-  r.name = "random" + std::to_string(modules);
-  return r;
-}
-
 void BM_EpisodeByModules(benchmark::State& state) {
   const int modules = static_cast<int>(state.range(0));
-  const robot::Robot robot = robot_of(modules);
+  const robot::Robot robot = testing::sized_robot(modules);
   sim::Settings settings;
   settings.seconds = 2.0;
   settings.settle = 0.5;

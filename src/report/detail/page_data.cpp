@@ -2,7 +2,14 @@
 
 #include <string>
 
+#include "report/templates.h"
+
 namespace adam::report::detail {
+
+void add_partials(Data& page) {
+  for (const char* name : {"page_head", "headline_list"})
+    page.set(name, Data(kainjow::mustache::partial([name] { return std::string(template_text(std::string(name) + ".html")); })));
+}
 
 Data picture(const Picture& p) {
   Data d;
