@@ -37,6 +37,8 @@ core::Result<DossierRobot> run_robot(const runs::RunFolder& f, std::optional<std
     for (std::size_t k = 0; k < fame.size(); ++k)
       if (fame[k]->id == wanted) rank = static_cast<int>(k) + 1;
     r.robot = in_population->robot;
+    // named as the run's files name it: hall_of_fame/ holds fame_ID
+    r.robot.name = (rank > 0 ? "fame_" : "robot_") + std::to_string(wanted);
     r.lineage = lineage_of(*in_population, rank);
   } else {
     const auto found = std::find_if(run.bests().begin(), run.bests().end(),
@@ -49,6 +51,7 @@ core::Result<DossierRobot> run_robot(const runs::RunFolder& f, std::optional<std
                                              ids + ")");
     }
     r.robot = found->robot;
+    r.robot.name = "best_" + std::to_string(wanted);  // as the report's robots/best_ID.adam
     // a new best that left the population: what the ancestry still knows of it
     DossierLineage l;
     l.id = found->id;

@@ -128,6 +128,11 @@ TEST_F(Inspect, ARobotOfARunShowsWhereItComesFrom) {
   ASSERT_EQ(run.code, 0) << run.err;
   expect_self_contained(out);
   XmlDocument doc(read_file(out + "/index.html"), "index.html");
+  // named as hall_of_fame/ names it, not by the genotype's placeholder
+  const auto name = doc.values("//h1/span[@class='name']");
+  ASSERT_EQ(name.size(), 1u);
+  EXPECT_TRUE(name[0].starts_with("fame_")) << name[0];
+  EXPECT_NE(read_file(out + "/robot.adam").find("robot " + name[0] + "\n"), std::string::npos);
   const auto origin = doc.values("//section[@id='numbers']//dl[2]//dt");
   EXPECT_NE(std::find(origin.begin(), origin.end(), "Born in iteration"), origin.end());
   EXPECT_NE(std::find(origin.begin(), origin.end(), "Mother"), origin.end());
