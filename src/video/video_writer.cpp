@@ -206,16 +206,19 @@ core::Result<VideoWriter> VideoWriter::open(const std::string& path, const Video
     const int fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
     if (fd < 0) return error(target, std::string("cannot create the movie: ") + std::strerror(errno));
     ::close(fd);
+    // marked at once: opening an encoder can take a second (GStreamer reads its plugins),
+    // and a second Ctrl-C meanwhile must remove the file too
+    impl->temp_mark.emplace(temp);
     if ((!codec.gstreamer.empty() && open_gstreamer(impl->writer, temp, def, codec)) ||
         (impl->writer.open(temp, cv::CAP_FFMPEG, fourcc_of(codec), def.fps, cv::Size(def.width, def.height), true) &&
          impl->writer.isOpened())) {
       impl->codec = codec;
       impl->path = target;
       impl->temp = temp;
-      impl->temp_mark.emplace(temp);
       break;
     }
     ::unlink(temp.c_str());
+    impl->temp_mark.reset();
     failures.push_back({core::Severity::warning, target, 0, 0,
                         "the " + codec.name + " encoder (fourcc " + codec.fourcc + ", " + codec.extension +
                             ") cannot be opened through OpenCV/FFmpeg"});

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdlib>
 #include <fstream>
 #include <iterator>
 #include <string>
@@ -184,6 +185,24 @@ TEST_F(Hardening, AnInterruptedMovieLeavesNothingBehindAndSaysSo) {
   fs::create_directory(dir);
   interrupt_a_movie(dir, robot, 1, SIGTERM);
   EXPECT_NE(read_file(dir + "/log.txt").find("stopped by SIGTERM"), std::string::npos) << read_file(dir + "/log.txt");
+}
+
+// GStreamer reads its plugins anew into a registry file that does not exist yet, which
+// takes a second or more: both Ctrl-Cs come while the encoder is being opened, and the
+// movie's temp file, already made, must go too
+TEST_F(Hardening, ASecondCtrlCWhileTheEncoderOpensLeavesNoTempFile) {
+  const std::string dir = tmp / "opening";
+  fs::create_directory(dir);
+  const std::string registry = tmp / "fresh_gstreamer_registry.bin";
+  ::setenv("GST_REGISTRY", registry.c_str(), 1);
+  interrupt_a_movie(dir, robot, 2, SIGINT);
+  ::unsetenv("GST_REGISTRY");
+  std::vector<std::string> left;  // the stills' folder may stay, as after any second Ctrl-C
+  for (const auto& e : fs::recursive_directory_iterator(dir)) {
+    const std::string name = fs::relative(e.path(), dir).string();
+    if (name.rfind("frames", 0) != 0 || name.find(".tmp") != std::string::npos) left.push_back(name);
+  }
+  EXPECT_EQ(left, std::vector<std::string>{"log.txt"}) << "left behind: " << left.back();
 }
 
 class RunFolders : public Hardening {
