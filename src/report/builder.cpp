@@ -55,7 +55,6 @@ RunFacts run_facts(const runs::RunFolder& f) {
   return x;
 }
 
-inline constexpr int kFameShown = runs::kHallOfFame;
 // the race: more lanes would make each robot too small to see
 inline constexpr std::size_t kRaced = 5;
 inline constexpr std::size_t kFailuresShown = 20;
@@ -143,7 +142,7 @@ class ReportBuilder {
     }
 
     int r = 0;
-    for (const evo::Individual* member : m_run.top(kFameShown)) {
+    for (const evo::Individual* member : m_run.top(runs::kHallOfFame)) {
       const evo::Individual& ind = *member;
       FameCard card;
       card.rank = r + 1;
@@ -184,7 +183,6 @@ class ReportBuilder {
     m_data.race = films->race;
     if (!films->race.empty()) m_data.downloads.push_back({films->race, films->race});
     m_notes.insert(m_notes.end(), films->notes.begin(), films->notes.end());
-    m_made_dossiers = static_cast<int>(fame.size());
     m_dossier_workers = films->workers;
     return true;
   }
@@ -244,7 +242,7 @@ class ReportBuilder {
 
   double movie_seconds() const { return m_movie_seconds; }
   const core::Diagnostics& notes() const { return m_notes; }
-  int made_dossiers() const { return m_made_dossiers; }
+  int made_dossiers() const { return static_cast<int>(m_dossiers.size()); }
   int dossier_workers() const { return m_dossier_workers; }
 
  private:
@@ -276,7 +274,6 @@ class ReportBuilder {
   ReportData m_data;
   std::map<std::uint64_t, std::string> m_dossiers;  // robot id -> its dossier, relative to the report
   double m_movie_seconds = 0.0;
-  int m_made_dossiers = 0;
   int m_dossier_workers = 0;
   core::Diagnostics m_notes;
 };

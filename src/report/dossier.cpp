@@ -131,7 +131,6 @@ core::Result<MadeDossier> make_dossier(const DossierRobot& r, const std::string&
   if (auto w = stage->write("index.html", render_dossier_page(template_text("dossier.html"), page)); !w)
     return w.diagnostics();
   made.distance = page.episode.distance;
-  made.trajectory = std::move(trajectory);
   made.bytes = folder_bytes(stage->folder());
   auto index = stage->commit();
   if (!index) return index.diagnostics();

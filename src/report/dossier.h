@@ -34,7 +34,6 @@ struct MadeDossier {
   double distance = 0.0;    ///< m, in the new episode
   std::uintmax_t bytes = 0; ///< the folder's size
   core::Diagnostics notes;  ///< warnings, e.g. that VP9 replaced H.264
-  sim::Trajectory trajectory;  ///< the episode it recorded, for other films of the same robot
 };
 
 /// The episode a dossier shows: the robot simulated again under its settings and recorded

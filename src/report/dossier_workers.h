@@ -32,8 +32,8 @@ class DossierWorkers {
   /// single processor or this process runs more than one thread.
   static std::unique_ptr<DossierWorkers> start(const runs::RunFolder& folder);
 
-  /// Each job's dossier, as make_run_dossier makes it, but without the recorded trajectory
-  /// (it stays in the worker). Stops early, the jobs not done failing, on an interrupt.
+  /// Each job's dossier, as make_run_dossier makes it. Stops early, the jobs not done
+  /// failing, on an interrupt.
   std::vector<core::Result<MadeDossier>> make(const std::vector<DossierJob>& jobs);
 
   int workers() const { return m_pool.workers(); }
