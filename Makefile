@@ -19,6 +19,8 @@ PACKAGES      := cmake make g++ pkg-config libeigen3-dev libcli11-dev libtomlplu
 TEST_PACKAGES := $(PACKAGES) chromium clang-14 libclang-rt-14-dev
 # the exports are read back by MuJoCo and by check_urdf
 TEST_PACKAGES += libmujoco-dev liburdfdom-tools
+# the 3D replay is tested in Firefox too, on a virtual X display (tests/support/firefox.h)
+TEST_PACKAGES += firefox-esr xvfb xauth
 
 # OpenCV films H.264 through GStreamer's x264enc and mp4mux (src/video/video_writer.h)
 PACKAGES      += gstreamer1.0-plugins-good gstreamer1.0-plugins-ugly
@@ -69,10 +71,13 @@ sanitize-configure: test-deps
 	CC=clang-14 CXX=clang++-14 cmake -S . -B $(SANITIZE_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo \
 	  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -gline-tables-only" -DADAM_FUZZ=ON -DADAM_WARNINGS_AS_ERRORS=ON
 
-# the whole suite under AddressSanitizer + UndefinedBehaviorSanitizer (leaks reported too)
+# the whole suite under AddressSanitizer + UndefinedBehaviorSanitizer (leaks reported too);
+# intercept_tls_get_addr=0: clang 14's interceptor takes a thread's dynamic TLS block that
+# malloc placed 16 bytes past a page for a pre-2.19 glibc header, and LeakSanitizer's scan
+# at exit then dies on the garbage range it reads (docs/platform.md, "Sanitizers")
 test-sanitize: sanitize-configure
 	cmake --build $(SANITIZE_BUILD) -j $(JOBS)
-	ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
+	ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:intercept_tls_get_addr=0 UBSAN_OPTIONS=print_stacktrace=1 \
 	  LSAN_OPTIONS=suppressions=$(CURDIR)/tests/sanitize/lsan.supp \
 	  ctest --test-dir $(SANITIZE_BUILD) --output-on-failure -j $(JOBS)
 

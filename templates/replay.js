@@ -1,6 +1,6 @@
 // The replay page: the episode of episode.js (window.ADAM_EPISODE) drawn with three.js,
 // world z up as in the simulation. With the URL hash #selftest it renders two frames,
-// reads their pixels back and writes what it saw into #selftest (for the browser test);
+// reads their pixels back and writes what it saw into #selftest (for the browser tests);
 // with #t=SECONDS it opens paused at that time.
 (function () {
   'use strict';
@@ -19,7 +19,14 @@
     p.id = 'failure';
     p.textContent = message;
     document.body.appendChild(p);
-    document.getElementById('selftest').textContent = JSON.stringify({ok: false, error: message});
+    report({ok: false, error: message});
+  }
+  // the self-test's result, in the page and on the console (for a browser that cannot
+  // dump its DOM, such as Firefox)
+  function report(result) {
+    var text = JSON.stringify(result);
+    document.getElementById('selftest').textContent = text;
+    if (window.location.hash === '#selftest') console.log('adam-selftest ' + text);
   }
   if (typeof THREE === 'undefined' || !THREE.OrbitControls) return fail('three.js did not load');
   if (!E || !E.times || E.times.length === 0) return fail('episode.js holds no frames');
@@ -309,7 +316,7 @@
   slider.value = String(later);
   slider.dispatchEvent(new Event('input'));
   var after = robotPixels();
-  document.getElementById('selftest').textContent = JSON.stringify({
+  report({
     ok: true, width: W, height: H, frames: nframe, cubes: ncube, background: background,
     robot_before: before.all, grey_before: before.grey, robot_after: after.all, grey_after: after.grey,
     changed: differing(before.picture, after.picture), later_frame: frame, clock: clock.textContent,
