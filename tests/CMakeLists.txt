@@ -46,6 +46,8 @@ adam_test(render_tests render/render_test.cpp render/errors_test.cpp render/came
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc videoio)
 set(ADAM_TEST_LIBS adam_video ${OpenCV_LIBS})
 adam_test(video_tests video/png_test.cpp video/video_writer_test.cpp video/caption_test.cpp video/labels_test.cpp)
+# its own executable: it replaces the fast-start copy (video/detail/faststart.cpp) at link time
+adam_test(video_faststart_tests video/faststart_failure_test.cpp)
 
 # the plugins beside the test executables, which open them as adam does (src/app/plugins.h)
 get_property(ADAM_PLUGINS GLOBAL PROPERTY ADAM_PLUGINS)

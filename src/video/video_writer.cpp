@@ -273,25 +273,32 @@ core::Result<std::string> VideoWriter::finish() {
     v.finished = true;
     return error(v.path, "the encoder wrote nothing; the movie was not written");
   }
-  // an MP4 gets its index ahead of the data under a second temp name, which replaces the first
+  // an MP4 gets its index ahead of the data under a second temp name, which replaces the
+  // first; if that copy fails, the encoded movie still plays (once loaded whole) and is kept
   if (v.codec.extension == ".mp4") {
     const std::string fast = temp_name(v.path, v.codec.extension);
     const core::TempFileMark fast_mark(fast);
-    const std::string failure = detail::remux_faststart(v.temp, fast);
-    ::unlink(v.temp.c_str());
-    if (!failure.empty()) {
-      ::unlink(fast.c_str());
+    const detail::Remux remux = detail::remux_faststart(v.temp, fast);
+    if (remux.failure.empty()) {
+      ::unlink(v.temp.c_str());
+      if (::rename(fast.c_str(), v.path.c_str()) != 0) {
+        const std::string reason = std::strerror(errno);
+        ::unlink(fast.c_str());
+        v.finished = true;
+        return error(v.path, "cannot rename the finished movie into place: " + reason);
+      }
       v.finished = true;
-      return error(v.path, failure + "; the movie was not written");
+      return v.path;
     }
-    if (::rename(fast.c_str(), v.path.c_str()) != 0) {
-      const std::string reason = std::strerror(errno);
-      ::unlink(fast.c_str());
+    ::unlink(fast.c_str());
+    if (remux.input_broken) {
+      ::unlink(v.temp.c_str());
       v.finished = true;
-      return error(v.path, "cannot rename the finished movie into place: " + reason);
+      return error(v.path, remux.failure + "; the movie was not written");
     }
-    v.finished = true;
-    return v.path;
+    v.notes.push_back({core::Severity::warning, v.path, 0, 0,
+                       remux.failure + "; the movie keeps its index at the end, so a browser plays it only once "
+                                       "it has loaded it whole"});
   }
   if (::rename(v.temp.c_str(), v.path.c_str()) != 0) {
     const std::string reason = std::strerror(errno);

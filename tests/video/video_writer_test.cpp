@@ -112,8 +112,22 @@ TEST_F(Video, AnMp4HasItsIndexBeforeItsDataAndStillDecodes) {
 TEST_F(Video, TheFastStartCopyOfSomethingNotAMovieFails) {
   const std::string junk = dir + "/junk.mp4";
   { std::ofstream(junk) << "this is not a movie"; }
-  const std::string why = detail::remux_faststart(junk, dir + "/out.mp4");
-  EXPECT_NE(why.find("cannot read the encoded movie back"), std::string::npos) << why;
+  const detail::Remux r = detail::remux_faststart(junk, dir + "/out.mp4");
+  EXPECT_NE(r.failure.find("cannot read the encoded movie back"), std::string::npos) << r.failure;
+  EXPECT_TRUE(r.input_broken);
+}
+
+// a movie whose copy cannot be written (here: into a folder that does not exist) is not
+// broken itself, and says so
+TEST_F(Video, AFastStartCopyThatCannotBeWrittenLeavesTheMovieWhole) {
+  const std::string path = dir + "/movie.mp4";
+  auto writer = VideoWriter::open(path, small(30.0));
+  ASSERT_TRUE(writer.ok());
+  for (int k = 0; k < 10; ++k) ASSERT_TRUE(writer->write(frame(160, 120, k)).ok());
+  ASSERT_TRUE(writer->finish().ok());
+  const detail::Remux r = detail::remux_faststart(path, dir + "/no/such/folder/out.mp4");
+  EXPECT_NE(r.failure.find("cannot open the fast-start movie for writing"), std::string::npos) << r.failure;
+  EXPECT_FALSE(r.input_broken);
 }
 
 TEST_F(Video, TheFrameRateSetsTheLength) {

@@ -7,9 +7,14 @@
 
 namespace adam::video::detail {
 
+struct Remux {
+  std::string failure;        ///< empty on success, else why not
+  bool input_broken = false;  ///< the failure was in reading `in`, which is then no movie either
+};
+
 /// Copies the streams of the MP4 `in` into a new MP4 `out` whose moov precedes its mdat
-/// (no re-encoding). An empty string on success, else why not; `out` may then hold a
-/// partial file, which the caller removes.
-std::string remux_faststart(const std::string& in, const std::string& out);
+/// (no re-encoding). On failure `out` may hold a partial file, which the caller removes;
+/// `in` still plays (index last) unless the failure says it is broken.
+Remux remux_faststart(const std::string& in, const std::string& out);
 
 }  // namespace adam::video::detail
