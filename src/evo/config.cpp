@@ -62,7 +62,7 @@ const std::vector<ConfigField>& config_fields() {
        ADAM_WHOLE(max_random_modules)},
       {"min_random_modules", "", "fewest modules of a random robot", 1, 200, true, false, nullptr, "max_random_modules",
        ADAM_WHOLE(min_random_modules)},
-      {"robust_evaluations", "", "episodes per robot: the nominal one and the rest under a perturbed solver seed, heading and friction; the fitness is the least distance",
+      {"robust_evaluations", "", "episodes per robot: the nominal one and the rest under a perturbed heading and friction, the first of them under ODE's exact solver (for robots of at most 12 bodies), the others under another solver seed; the fitness is the least distance",
        1, 16, true, false, nullptr, nullptr, ADAM_WHOLE(robust_evaluations)},
       {"workers", "", "evaluation processes; 0 = one per core (results do not depend on it)", 0, 256, true, false,
        nullptr, nullptr, ADAM_WHOLE(workers)},

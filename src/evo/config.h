@@ -49,7 +49,7 @@ struct Config {
   int max_random_modules = 8;  ///< in [min_random_modules, max_modules]
   int max_modules = 20;        ///< modules of any robot; a child above it is invalid; in [1, 200]
   /// episodes per robot, the nominal one and robust_evaluations - 1 under perturbed
-  /// conditions (sim::perturbed_condition); the fitness is the least distance; in [1, 16]
+  /// conditions (runs::robust_conditions); the fitness is the least distance; in [1, 16]
   int robust_evaluations = 2;
   // how evaluation is spread (process_pool.h); results do not depend on these, except
   // that an evaluation hitting the time limit scores 0

@@ -5,6 +5,7 @@
 #include "core/bytes.h"
 #include "robot/codec.h"
 #include "sim/episode.h"
+#include "sim/verify.h"
 
 namespace adam::runs {
 
@@ -18,6 +19,12 @@ std::vector<sim::Condition> robust_conditions(const robot::Robot& robot, int eva
   std::vector<sim::Condition> out{sim::Condition{}};
   const std::uint64_t key = evaluations > 1 ? robot_key(robot) : 0;
   for (int k = 1; k < evaluations; ++k) out.push_back(sim::perturbed_condition(key, k));
+  // the first perturbed episode under the exact solver, which has no constraint order
+  // to draw, where the robot is small enough for it
+  if (evaluations > 1 && sim::exact_solver_takes(robot)) {
+    out[1].exact_solver = true;
+    out[1].solver_seed = 0;
+  }
   return out;
 }
 

@@ -17,7 +17,9 @@ namespace adam::runs {
 std::uint64_t robot_key(const robot::Robot& robot);
 
 /// The conditions of a robust evaluation with `evaluations` episodes: the nominal one,
-/// then sim::perturbed_condition(robot_key(robot), k) for k = 1 … evaluations - 1.
+/// then sim::perturbed_condition(robot_key(robot), k) for k = 1 … evaluations - 1; the
+/// first of those under ODE's exact solver (and no solver seed) when the robot is small
+/// enough for it (sim::exact_solver_takes).
 std::vector<sim::Condition> robust_conditions(const robot::Robot& robot, int evaluations);
 
 /// The least distance covered in the timed phase over robust_conditions(robot,

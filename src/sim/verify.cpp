@@ -7,9 +7,11 @@
 
 namespace adam::sim {
 
+bool exact_solver_takes(const robot::Robot& robot) { return detail::plan_bodies(robot).nbody <= kExactMaxBodies; }
+
 std::vector<Condition> reference_conditions(const robot::Robot& robot) {
   std::vector<Condition> out;
-  if (detail::plan_bodies(robot).nbody <= kExactMaxBodies) out.push_back({.exact_solver = true});
+  if (exact_solver_takes(robot)) out.push_back({.exact_solver = true});
   out.push_back({.step_divisor = 4});
   for (unsigned seed : {1u, 2u, 3u}) out.push_back({.solver_seed = seed});
   out.push_back({.friction_scale = 0.9});

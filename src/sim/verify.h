@@ -25,6 +25,9 @@ inline constexpr double kAgreeDistance = 0.02;
 /// bodies it is left out.
 inline constexpr int kExactMaxBodies = 12;
 
+/// Whether `robot` is small enough for the exact solver (at most kExactMaxBodies bodies).
+bool exact_solver_takes(const robot::Robot& robot);
+
 /// The reference conditions for `robot`, in the order verify() runs them.
 std::vector<Condition> reference_conditions(const robot::Robot& robot);
 

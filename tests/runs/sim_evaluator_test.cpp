@@ -9,7 +9,9 @@
 
 #include "script/script.h"
 #include "sim/episode.h"
+#include "sim/verify.h"
 #include "support/files.h"
+#include "support/sized_robot.h"
 
 namespace adam::runs {
 namespace {
@@ -82,6 +84,29 @@ TEST(SimEvaluator, AnEpisodeThatBlowsUpFailsTheRobotAndSaysUnderWhat) {
   EXPECT_EQ(one.fitness, 0);
   EXPECT_EQ(e.fitness, 0);
   EXPECT_EQ(e.failure, one.failure);  // the nominal episode fails first and is named plainly
+}
+
+// the exact solver in the first perturbed episode, for the robots it takes: the friction
+// it computes is another model's, and a gait that needs QuickStep's does not score
+TEST(SimEvaluator, TheFirstPerturbedEpisodeIsTheExactSolversWhereItTakesTheRobot) {
+  const robot::Robot small = example("caterpillar");
+  ASSERT_TRUE(sim::exact_solver_takes(small));
+  const auto conditions = robust_conditions(small, 3);
+  EXPECT_TRUE(conditions[1].exact_solver);
+  EXPECT_EQ(conditions[1].solver_seed, 0u);  // it has no constraint order to draw
+  const sim::Condition drawn = sim::perturbed_condition(robot_key(small), 1);
+  EXPECT_EQ(conditions[1].heading, drawn.heading);
+  EXPECT_EQ(conditions[1].friction_scale, drawn.friction_scale);
+  EXPECT_FALSE(conditions[2].exact_solver);
+  EXPECT_EQ(sim_evaluator(short_settings(), 2)(small).fitness,
+            std::min(sim::simulate(small, short_settings()).fitness,
+                     sim::simulate(small, short_settings(), conditions[1]).fitness));
+
+  const robot::Robot big = testing::sized_robot(20);
+  ASSERT_FALSE(sim::exact_solver_takes(big));
+  EXPECT_FALSE(robust_conditions(big, 2)[1].exact_solver);
+  EXPECT_EQ(sim::condition_name(robust_conditions(big, 2)[1]),
+            sim::condition_name(sim::perturbed_condition(robot_key(big), 1)));
 }
 
 }  // namespace
