@@ -275,38 +275,33 @@ core::Result<std::string> VideoWriter::finish() {
   }
   // an MP4 gets its index ahead of the data under a second temp name, which replaces the
   // first; if that copy fails, the encoded movie still plays (once loaded whole) and is kept
+  std::string finished = v.temp;
+  std::optional<core::TempFileMark> fast_mark;
   if (v.codec.extension == ".mp4") {
     const std::string fast = temp_name(v.path, v.codec.extension);
-    const core::TempFileMark fast_mark(fast);
+    fast_mark.emplace(fast);
     const detail::Remux remux = detail::remux_faststart(v.temp, fast);
     if (remux.failure.empty()) {
       ::unlink(v.temp.c_str());
-      if (::rename(fast.c_str(), v.path.c_str()) != 0) {
-        const std::string reason = std::strerror(errno);
-        ::unlink(fast.c_str());
+      finished = fast;
+    } else {
+      ::unlink(fast.c_str());  // a partial copy
+      if (remux.input_broken) {
+        ::unlink(v.temp.c_str());
         v.finished = true;
-        return error(v.path, "cannot rename the finished movie into place: " + reason);
+        return error(v.path, remux.failure + "; the movie was not written");
       }
-      v.finished = true;
-      return v.path;
+      v.notes.push_back({core::Severity::warning, v.path, 0, 0,
+                         remux.failure + "; the movie keeps its index at the end, so a browser plays it only once "
+                                         "it has loaded it whole"});
     }
-    ::unlink(fast.c_str());
-    if (remux.input_broken) {
-      ::unlink(v.temp.c_str());
-      v.finished = true;
-      return error(v.path, remux.failure + "; the movie was not written");
-    }
-    v.notes.push_back({core::Severity::warning, v.path, 0, 0,
-                       remux.failure + "; the movie keeps its index at the end, so a browser plays it only once "
-                                       "it has loaded it whole"});
-  }
-  if (::rename(v.temp.c_str(), v.path.c_str()) != 0) {
-    const std::string reason = std::strerror(errno);
-    ::unlink(v.temp.c_str());
-    v.finished = true;
-    return error(v.path, "cannot rename the finished movie into place: " + reason);
   }
   v.finished = true;
+  if (::rename(finished.c_str(), v.path.c_str()) != 0) {
+    const std::string reason = std::strerror(errno);
+    ::unlink(finished.c_str());
+    return error(v.path, "cannot rename the finished movie into place: " + reason);
+  }
   return v.path;
 }
 

@@ -121,6 +121,36 @@ TEST_F(ReplayInBrowser, ShowsTheRobotAndFollowsTheSlider) {
   for (const auto& line : r.console) ADD_FAILURE() << "console: " << line;
 }
 
+TEST_F(ReplayInBrowser, ABrokenScriptFails) {
+  const fs::path page = write("broken");
+  std::string js = testing::read_file(page.parent_path() / "replay.js");
+  js.replace(js.find("var ncube"), 9, "var ncube = ;");
+  testing::write_file(page.parent_path() / "replay.js", js);
+  const PageRun r = run(page, "chromium.log");
+  EXPECT_TRUE(r.result.is_null());
+  bool uncaught = false;
+  for (const auto& line : r.console) uncaught = uncaught || line.find("Uncaught SyntaxError") != std::string::npos;
+  EXPECT_TRUE(uncaught);
+}
+
+TEST_F(ReplayInBrowser, Screenshot) {
+  const fs::path page = write("screenshot");
+  const fs::path png = page.parent_path() / "replay.png";
+  fs::remove(png);
+  testing::run_chromium(chromium, "file://" + page.string() + "#t=6", std::string(kWebGl) +
+                                      " --window-size=1280,800 --screenshot='" + png.string() + "'");
+  auto image = video::decode_png(testing::read_file(png));
+  ASSERT_TRUE(image.ok()) << png;
+  EXPECT_EQ(image->width, 1280);
+  // not one colour: the ground, the robot and the controls
+  std::map<int, int> colours;
+  for (std::size_t i = 0; i + 2 < image->rgb.size(); i += 3 * 97)
+    ++colours[(image->rgb[i] >> 4) << 8 | (image->rgb[i + 1] >> 4) << 4 | (image->rgb[i + 2] >> 4)];
+  EXPECT_GT(colours.size(), 8u);
+  std::cout << "screenshot: " << png.string() << "\n";
+}
+
+
 // the same self-test in Firefox, which prints the page's console on its stdout
 // (`console.log: "adam-selftest {…}"`, a quoted string); a script that fails to load is
 // caught by the page's own error handler, which logs it the same way

@@ -119,7 +119,7 @@ TEST_F(Video, TheFastStartCopyOfSomethingNotAMovieFails) {
 
 // a movie whose copy cannot be written (here: into a folder that does not exist) is not
 // broken itself, and says so
-TEST_F(Video, AFastStartCopyThatCannotBeWrittenLeavesTheMovieWhole) {
+TEST_F(Video, AFastStartCopyThatCannotBeWrittenSaysTheMovieIsWhole) {
   const std::string path = dir + "/movie.mp4";
   auto writer = VideoWriter::open(path, small(30.0));
   ASSERT_TRUE(writer.ok());
