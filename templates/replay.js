@@ -14,20 +14,7 @@
 
   var E = window.ADAM_EPISODE;
   var view = document.getElementById('view');
-  function fail(message) {
-    var p = document.createElement('p');
-    p.id = 'failure';
-    p.textContent = message;
-    document.body.appendChild(p);
-    report({ok: false, error: message});
-  }
-  // the self-test's result, in the page and on the console (for a browser that cannot
-  // dump its DOM, such as Firefox)
-  function report(result) {
-    var text = JSON.stringify(result);
-    document.getElementById('selftest').textContent = text;
-    if (window.location.hash === '#selftest') console.log('adam-selftest ' + text);
-  }
+  var fail = window.adamFail, report = window.adamReport;  // replay.html's
   if (typeof THREE === 'undefined' || !THREE.OrbitControls) return fail('three.js did not load');
   if (!E || !E.times || E.times.length === 0) return fail('episode.js holds no frames');
 

@@ -127,7 +127,10 @@ TEST_F(ReplayInBrowser, ABrokenScriptFails) {
   js.replace(js.find("var ncube"), 9, "var ncube = ;");
   testing::write_file(page.parent_path() / "replay.js", js);
   const PageRun r = run(page, "chromium.log");
-  EXPECT_TRUE(r.result.is_null());
+  ASSERT_TRUE(r.result.is_object()) << "the page's own error handler wrote nothing";
+  EXPECT_FALSE(r.result["ok"].get<bool>());
+  // browsers mute the messages of file:// scripts ("Script error."); the console has it
+  EXPECT_EQ(r.result["error"].get<std::string>().rfind("The replay failed: ", 0), 0u) << r.result.dump();
   bool uncaught = false;
   for (const auto& line : r.console) uncaught = uncaught || line.find("Uncaught SyntaxError") != std::string::npos;
   EXPECT_TRUE(uncaught);
@@ -162,7 +165,7 @@ class ReplayInFirefox : public ReplayInBrowser {
   }
   // the self-test's result the page logged, null when it logged none; Firefox's stderr is
   // left in `log`
-  nlohmann::json run(const fs::path& page) {
+  nlohmann::json selftest(const fs::path& page) {
     log = (page.parent_path() / "firefox.log").string();
     const std::string out = testing::run_firefox(firefox, "file://" + page.string() + "#selftest", "adam-selftest", log);
     const auto at = out.find("\"adam-selftest ");
@@ -175,7 +178,7 @@ class ReplayInFirefox : public ReplayInBrowser {
 };
 
 TEST_F(ReplayInFirefox, ShowsTheRobotAndFollowsTheSlider) {
-  const nlohmann::json s = run(write("firefox"));
+  const nlohmann::json s = selftest(write("firefox"));
   ASSERT_TRUE(s.is_object()) << "the page logged no self-test result; Firefox said:\n" << testing::read_file(log);
   ASSERT_TRUE(s["ok"].get<bool>()) << s.dump();
   expect_robot_shown(s, *episode);  // with no error the page caught
@@ -186,11 +189,10 @@ TEST_F(ReplayInFirefox, ABrokenScriptIsReported) {
   std::string js = testing::read_file(page.parent_path() / "replay.js");
   js.replace(js.find("var ncube"), 9, "var ncube = ;");
   testing::write_file(page.parent_path() / "replay.js", js);
-  const nlohmann::json s = run(page);
+  const nlohmann::json s = selftest(page);
   ASSERT_TRUE(s.is_object()) << "the page logged no failure; Firefox said:\n" << testing::read_file(log);
   EXPECT_FALSE(s["ok"].get<bool>());
-  // Firefox mutes the messages of file:// scripts to "Script error."
-  EXPECT_FALSE(s["error"].get<std::string>().empty()) << s.dump();
+  EXPECT_EQ(s["error"].get<std::string>().rfind("The replay failed: ", 0), 0u) << s.dump();
 }
 
 }  // namespace

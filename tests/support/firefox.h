@@ -3,9 +3,6 @@
 // while on Xvfb it draws through Mesa's llvmpipe (docs/platform.md). A fresh profile per
 // call prints the pages' console on stdout and keeps Firefox off the network.
 
-#include <unistd.h>
-
-#include <filesystem>
 #include <fstream>
 #include <string>
 
@@ -29,8 +26,8 @@ inline std::string find_firefox() {
 /// `console.log: "…"`. Its stderr goes to `log`.
 inline std::string run_firefox(const std::string& firefox, const std::string& url, const std::string& until,
                                const std::string& log) {
-  char tmpl[] = "/tmp/adam_firefox_XXXXXX";
-  const std::string profile = mkdtemp(tmpl);
+  const TempDir folder;
+  const std::string& profile = folder.path();
   std::ofstream(profile + "/user.js") << R"(user_pref("devtools.console.stdout.content", true);
 user_pref("browser.shell.checkDefaultBrowser", false);
 user_pref("browser.startup.homepage_override.mstone", "ignore");
@@ -51,10 +48,7 @@ user_pref("network.proxy.type", 0);
                               "' & run=$!; for i in $(seq 180); do grep -qF '" + until + "' '" + out +
                               "' && break; kill -0 $run 2>/dev/null || break; sleep 0.5; done; pkill -P $run -f firefox; wait $run";
   run_command(command);
-  const std::string text = read_file(out);
-  std::error_code ignored;
-  std::filesystem::remove_all(profile, ignored);
-  return text;
+  return read_file(out);
 }
 
 }  // namespace adam::testing

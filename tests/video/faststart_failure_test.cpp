@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "support/files.h"
 #include "support/mp4_boxes.h"
 #include "support/video_probe.h"
 #include "video/detail/faststart.h"
@@ -31,11 +32,6 @@ namespace fs = std::filesystem;
 
 class FastStartFailure : public ::testing::Test {
  protected:
-  void SetUp() override {
-    char tmpl[] = "/tmp/adam_faststart_XXXXXX";
-    dir = mkdtemp(tmpl);
-  }
-  void TearDown() override { fs::remove_all(dir); }
   // a 20-frame movie through a copy that fails with `failure`
   core::Result<std::string> film(const detail::Remux& failure, const std::string& path,
                                  core::Diagnostics* notes = nullptr) {
@@ -57,7 +53,8 @@ class FastStartFailure : public ::testing::Test {
     for (const auto& e : fs::directory_iterator(dir)) out.push_back(e.path().filename().string());
     return out;
   }
-  std::string dir;
+  const testing::TempDir tmp;
+  const std::string dir = tmp.path();
 };
 
 TEST_F(FastStartFailure, AFailedCopyKeepsTheEncodedMovieAndWarns) {
