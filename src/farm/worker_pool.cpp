@@ -213,16 +213,23 @@ std::vector<Reply> WorkerPool::run(const std::vector<std::string>& jobs, const s
 void WorkerPool::send_jobs(Batch& batch) {
   for (auto& w : m_workers) {
     if (batch.next >= batch.jobs.size()) break;
-    if (w.job >= 0) continue;
+    if (w.job >= 0 || (w.pid < 0 && !m_options.replace_lost)) continue;
     const std::string& job = batch.jobs[batch.next];
     // a worker that is gone before it got the job (killed while idle) is not the job's
     // fault: the job gets one more try with a fresh worker
     if (!hand_over(w, batch.next, job)) {
       stop(w, false);
       ++m_lost;
-      if (!hand_over(w, batch.next, job)) lose(batch, w, false, "");
+      if (!m_options.replace_lost || !hand_over(w, batch.next, job)) lose(batch, w, false, "");
     }
     ++batch.next;
+  }
+  if (m_options.replace_lost ||
+      std::any_of(m_workers.begin(), m_workers.end(), [](const Worker& w) { return w.pid > 0; }))
+    return;
+  for (; batch.next < batch.jobs.size(); ++batch.next) {
+    batch.replies[batch.next].failure = "no worker left (the others were lost)";
+    ++batch.finished;
   }
 }
 

@@ -19,9 +19,10 @@
 // made them (PR_SET_PDEATHSIG) and exit when their pipe closes, and they ignore SIGINT so
 // that a Ctrl-C on the terminal reaches only the caller, which decides what to do.
 //
-// NOTE: thread-safety. Create, use and destroy a pool from one thread of a process that
-// runs no other threads at that moment: fork() copies only the calling thread, and the
-// workers are tied to the life of the thread that forked them.
+// NOTE: thread-safety. Create and destroy a pool from one thread of a process that runs
+// no other threads at that moment: fork() copies only the calling thread, and the
+// workers are tied to the life of the thread that forked them. run() forks too, to
+// replace a lost worker, unless PoolOptions::replace_lost is false.
 
 #include <chrono>
 #include <cstdint>
@@ -36,6 +37,10 @@ namespace adam::farm {
 struct PoolOptions {
   int workers = 1;           ///< processes, in [1, 256]
   double time_limit = 30.0;  ///< s allowed for one job, > 0
+  /// Whether a lost worker is replaced by a new fork. Without it, the jobs go on in the
+  /// workers left, and fail with "no worker left" once none is; run() then never forks, so
+  /// it may be called from a thread while others run (the report's dossiers do).
+  bool replace_lost = true;
 };
 
 /// What a worker does with a job: its reply. It runs in the worker's process, so what it

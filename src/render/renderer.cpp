@@ -17,6 +17,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <utility>
 #include <vector>
 
@@ -123,6 +124,21 @@ void fill(GpuMesh& mesh, const std::vector<Instance>& instances) {
   mesh.count = instances.size();
 }
 
+// what a shadow map was drawn from: the light's view and what casts; equal keys, equal maps
+struct ShadowKey {
+  Eigen::Matrix4d light = Eigen::Matrix4d::Zero();
+  std::vector<Instance> cubes;
+  std::vector<Instance> rods;
+  bool valid = false;
+
+  bool operator==(const ShadowKey& o) const {
+    const auto same = [](const std::vector<Instance>& a, const std::vector<Instance>& b) {
+      return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(Instance)) == 0;
+    };
+    return valid && o.valid && light == o.light && same(cubes, o.cubes) && same(rods, o.rods);
+  }
+};
+
 void draw(const GpuMesh& mesh) {
   if (mesh.count == 0) return;
   glBindVertexArray(mesh.vao);
@@ -199,6 +215,9 @@ struct Renderer::Impl {
   Target layer;       // single-sampled: the robot resolved
   std::vector<std::uint8_t> background_rgba;
   std::vector<std::uint8_t> layer_rgba;
+  // what the shadow map holds: several cameras on one moment (media/views.h) draw it once
+  ShadowKey shadow_drawn;
+  ShadowKey shadow_wanted;
 
   core::Result<bool> build(const ShaderSources& shaders);
   core::Result<bool> make_framebuffers();
@@ -359,6 +378,7 @@ Frame Renderer::Impl::set_up(const Scene& drawn) {
   fill(cubes, instances.cubes);
   fill(trail, instances.trail);
   fill(rods, instances.rods);
+  shadow_wanted = {frame.light.view_projection, instances.cubes, instances.rods, true};
 
   // the shadow patch, then a square of ground around the point looked at that reaches
   // far into the horizon fog
@@ -379,6 +399,11 @@ Frame Renderer::Impl::set_up(const Scene& drawn) {
 
 // 1. the shadow map, which the steps after it read from texture unit 0
 void Renderer::Impl::draw_shadow_map(const Frame& frame) {
+  glActiveTexture(GL_TEXTURE0);
+  if (shadow_drawn == shadow_wanted) {
+    glBindTexture(GL_TEXTURE_2D, shadow_map);
+    return;
+  }
   glBindFramebuffer(GL_FRAMEBUFFER, shadow_fbo);
   glViewport(0, 0, def.shadow_map_size, def.shadow_map_size);
   glEnable(GL_DEPTH_TEST);
@@ -393,9 +418,8 @@ void Renderer::Impl::draw_shadow_map(const Frame& frame) {
   draw(cubes);
   draw(rods);
   glDisable(GL_POLYGON_OFFSET_FILL);
-
-  glActiveTexture(GL_TEXTURE0);
   glBindTexture(GL_TEXTURE_2D, shadow_map);
+  shadow_drawn = shadow_wanted;
 }
 
 void Renderer::Impl::use(const Program& p, const Frame& frame) {

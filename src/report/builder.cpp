@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <map>
+#include <memory>
 
 #include "core/interrupt.h"
 #include "core/machine.h"
@@ -173,17 +174,27 @@ class ReportBuilder {
 
   // a dossier for each of the hall of fame's first robots, and their race, unless asked
   // not to; the first step, since the dossiers' worker processes must be forked
-  // before this process draws anything
+  // before this process draws anything. They go on beside the next steps until
+  // fame_done().
   Done films() {
     if (m_options.dossiers <= 0) return true;
     const auto fame = m_run.top(m_options.dossiers);
-    auto films = film_fame(m_f, fame, m_stage, kRaced);
-    if (!films) return films.diagnostics();
-    for (std::size_t i = 0; i < fame.size(); ++i) m_dossiers[fame[i]->id] = films->dossiers[i];
-    m_data.race = films->race;
-    if (!films->race.empty()) m_data.downloads.push_back({films->race, films->race});
-    m_notes.insert(m_notes.end(), films->notes.begin(), films->notes.end());
-    m_dossier_workers = films->workers;
+    auto filming = FameFilming::start(m_f, fame, m_stage);
+    if (!filming) return filming.diagnostics();
+    m_filming = std::move(filming).value();
+    for (std::size_t i = 0; i < fame.size(); ++i) m_dossiers[fame[i]->id] = m_filming->dossiers()[i];
+    auto race = m_filming->race(kRaced, m_notes);
+    if (!race) return race.diagnostics();
+    m_data.race = *race;
+    if (!race->empty()) m_data.downloads.push_back({*race, *race});
+    return true;
+  }
+
+  Done fame_done() {
+    if (!m_filming) return true;
+    auto workers = m_filming->finish(m_notes);
+    if (!workers) return workers.diagnostics();
+    m_dossier_workers = *workers;
     return true;
   }
 
@@ -273,6 +284,7 @@ class ReportBuilder {
   const double m_seconds;  // s, the timed phase that fitness measures
   ReportData m_data;
   std::map<std::uint64_t, std::string> m_dossiers;  // robot id -> its dossier, relative to the report
+  std::unique_ptr<FameFilming> m_filming;           // the dossiers in the making
   double m_movie_seconds = 0.0;
   int m_dossier_workers = 0;
   core::Diagnostics m_notes;
@@ -288,7 +300,7 @@ core::Result<MadeReport> make_report(const std::string& dir, const ReportOptions
   ReportBuilder builder(*folder, *stage, options);
   for (Done (ReportBuilder::*step)() :
        {&ReportBuilder::films, &ReportBuilder::best, &ReportBuilder::robots, &ReportBuilder::timelapse,
-        &ReportBuilder::progress, &ReportBuilder::files, &ReportBuilder::page})
+        &ReportBuilder::fame_done, &ReportBuilder::progress, &ReportBuilder::files, &ReportBuilder::page})
   {
     if (core::interrupted()) return core::error_at(dir, 0, 0, "interrupted: the unfinished report was removed");
     if (auto done = (builder.*step)(); !done) return done.diagnostics();

@@ -6,7 +6,6 @@
 #include <system_error>
 
 #include "core/bytes.h"
-#include "core/interrupt.h"
 #include "core/machine.h"
 #include "report/dossier_subject.h"
 
@@ -79,7 +78,7 @@ std::string serve(const runs::RunFolder& folder, std::string_view job) {
 }  // namespace
 
 DossierWorkers::DossierWorkers(const runs::RunFolder& folder, int workers)
-    : m_pool([folder](std::string_view job) { return serve(folder, job); }, {workers, kDossierTimeLimit}) {}
+    : m_pool([folder](std::string_view job) { return serve(folder, job); }, {workers, kDossierTimeLimit, false}) {}
 
 std::unique_ptr<DossierWorkers> DossierWorkers::start(const runs::RunFolder& folder) {
   const int processors = core::processor_count();
@@ -91,7 +90,8 @@ std::unique_ptr<DossierWorkers> DossierWorkers::start(const runs::RunFolder& fol
   }
 }
 
-std::vector<core::Result<MadeDossier>> DossierWorkers::make(const std::vector<DossierJob>& jobs) {
+std::vector<core::Result<MadeDossier>> DossierWorkers::make(const std::vector<DossierJob>& jobs,
+                                                             const std::function<bool()>& stop) {
   std::vector<std::string> bytes;
   for (const DossierJob& j : jobs) {
     core::ByteWriter out;
@@ -99,7 +99,7 @@ std::vector<core::Result<MadeDossier>> DossierWorkers::make(const std::vector<Do
     out.str(j.dir);
     bytes.push_back(out.take());
   }
-  const std::vector<farm::Reply> replies = m_pool.run(bytes, [] { return core::interrupted(); });
+  const std::vector<farm::Reply> replies = m_pool.run(bytes, stop);
   std::vector<core::Result<MadeDossier>> out;
   for (std::size_t k = 0; k < jobs.size(); ++k) {
     const farm::Reply& r = replies[k];

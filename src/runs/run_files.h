@@ -27,9 +27,9 @@ inline constexpr const char* kBestDir = "best";
 inline constexpr const char* kHallOfFameDir = "hall_of_fame";
 inline constexpr const char* kReportDir = "report";
 inline constexpr int kHallOfFame = 10;  ///< robots in hall_of_fame/
-/// the hall-of-fame robots, best first, whose dossiers a report makes unless told otherwise:
-/// all ten would take a report of `make demo` past a minute on 2 cores
-inline constexpr int kDossiersByDefault = 5;
+/// the hall-of-fame robots, best first, whose dossiers a report makes unless told
+/// otherwise: all of them (docs/performance.md has what that costs)
+inline constexpr int kDossiersByDefault = kHallOfFame;
 inline constexpr const char* kExperimentFile = "experiment.toml";
 inline constexpr const char* kRunsDir = "runs";
 inline constexpr const char* kSummaryDir = "summary";

@@ -80,18 +80,19 @@ bool open_gstreamer(cv::VideoWriter& writer, const std::string& temp, const Vide
 
 }  // namespace
 
-// x264's veryfast preset at constant quality 23 (x264's default quality). OpenCV's FFmpeg
+// x264's superfast preset at constant quality 23 (x264's default quality). OpenCV's FFmpeg
 // backend opens x264 at its slow default preset with a bit rate of 1.5 bits per pixel and
 // passes it no options (OpenCV 4.6 reads OPENCV_FFMPEG_WRITER_OPTIONS only to choose
 // hardware acceleration), and more than half of x264's time then goes to trellis
-// quantisation. One thread per stream: each writer already encodes beside the drawing in a
-// streaming thread of its own, and a dossier writes four streams at once, so x264's frame
-// threads would only compete for the same cores. The elements come from
-// gstreamer1.0-plugins-ugly (x264enc) and -good (mp4mux); without them the FFmpeg backend
-// writes the same format.
+// quantisation. Against the veryfast preset, superfast takes a dossier (four streams) 15 %
+// less processor time for movies a third larger (docs/performance.md). One thread per
+// stream: each writer already encodes beside the drawing in a streaming thread of its own,
+// and a dossier writes four streams at once, so x264's frame threads would only compete
+// for the same cores. The elements come from gstreamer1.0-plugins-ugly (x264enc) and -good
+// (mp4mux); without them the FFmpeg backend writes the same format.
 Codec h264() {
   return {"H.264", "avc1", ".mp4",
-          "x264enc speed-preset=veryfast pass=qual quantizer=23 threads=1 ! video/x-h264,profile=high ! mp4mux"};
+          "x264enc speed-preset=superfast pass=qual quantizer=23 threads=1 ! video/x-h264,profile=high ! mp4mux"};
 }
 Codec vp9() { return {"VP9", "VP90", ".webm", ""}; }
 

@@ -277,7 +277,7 @@ TEST_F(RunFolders, OneProcessAtATimeInARunFolder) {
   kill(first, SIGKILL);
   wait_adam(first);
   // the kernel released the dead process's lock
-  const auto after = run_cli({"report", dir});
+  const auto after = run_cli({"report", dir, "--dossiers", "1"});
   EXPECT_EQ(after.code, 0) << after.err;
   EXPECT_FALSE(fs::exists(dir + "/.lock"));
 }

@@ -1,4 +1,4 @@
-// Which encoder writes the movies: x264 at its veryfast preset through OpenCV's GStreamer
+// Which encoder writes the movies: x264 at its superfast preset through OpenCV's GStreamer
 // backend, and, where GStreamer's plugins are missing, OpenCV's FFmpeg backend, silently and
 // to the same format. x264 writes its settings into the stream, so the file says which.
 
@@ -34,13 +34,13 @@ class MovieEncoder : public ::testing::Test {
   TempDir tmp;
 };
 
-TEST_F(MovieEncoder, H264IsX264AtItsVeryfastPreset) {
+TEST_F(MovieEncoder, H264IsX264AtItsSuperfastPreset) {
   ASSERT_EQ(film(tmp / "fast.mp4"), 0) << read_file(tmp / "film.log");
   const std::string options = x264_options(tmp / "fast.mp4");
   ASSERT_FALSE(options.empty()) << "no x264 settings in the stream";
-  // what sets veryfast apart from x264's default (medium): hexagon search, subpixel
-  // refinement 2, one reference frame, no trellis
-  for (const char* setting : {" me=hex ", " subme=2 ", " ref=1 ", " trellis=0 ", " rc=crf ", " crf=23.0 "})
+  // what sets superfast apart from x264's default (medium) and from veryfast: diamond
+  // search and subpixel refinement 1 (veryfast: hexagon, 2), one reference frame, no trellis
+  for (const char* setting : {" me=dia ", " subme=1 ", " ref=1 ", " trellis=0 ", " rc=crf ", " crf=23.0 "})
     EXPECT_NE(options.find(setting), std::string::npos) << setting << " not in " << options;
 }
 

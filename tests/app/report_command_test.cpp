@@ -10,6 +10,7 @@
 
 #include "app/commands.h"
 #include "core/machine.h"
+#include "runs/run_files.h"
 #include "support/cli_run.h"
 #include "support/mp4_boxes.h"
 #include "support/report_run.h"
@@ -174,11 +175,11 @@ TEST_F(ReportRun, ShowsTheRunsRobots) {
   EXPECT_NE(script.find("robot best_" + best), std::string::npos);
   EXPECT_EQ(doc.values("//figure[@class='script']/pre").at(0), script);
 
-  // the hall of fame: the whole of hall_of_fame/, in order, the first five with a dossier
+  // the hall of fame: the whole of hall_of_fame/, in order, each with a dossier
   std::vector<std::string> fame_files;
   for (const auto& e : fs::directory_iterator(dir + "/hall_of_fame")) fame_files.push_back(e.path().filename());
   std::sort(fame_files.begin(), fame_files.end());
-  ASSERT_GT(fame_files.size(), 5u) << "the test run's hall of fame is too small to show the dossiers' limit";
+  ASSERT_GT(fame_files.size(), 1u);
   const auto fame = doc.values("//section[@id='fame']//h3");
   ASSERT_EQ(fame.size(), fame_files.size());
   for (std::size_t i = 0; i < fame.size(); ++i) {
@@ -186,7 +187,7 @@ TEST_F(ReportRun, ShowsTheRunsRobots) {
     EXPECT_EQ(fame[i], "#" + std::to_string(i + 1) + " robot " + id);
     const std::size_t links = doc.count("//section[@id='fame']//li[" + std::to_string(i + 1) +
                                         "]//a[@href='dossiers/" + id + "/index.html']");
-    EXPECT_EQ(links, i < 5 ? 1u : 0u) << "robot " << id;
+    EXPECT_EQ(links, i < static_cast<std::size_t>(runs::kDossiersByDefault) ? 1u : 0u) << "robot " << id;
   }
   EXPECT_EQ(doc.count("//section[@id='fame']//img"), fame_files.size());
 
@@ -209,11 +210,12 @@ class ReportCommand : public ReportRun {
     fs::copy(dir, copy, fs::copy_options::recursive);
   }
   void TearDown() override { fs::remove_all(fs::path(copy).parent_path()); }
+  // one dossier: the shared run's report has them all, and these tests are about the rest
   int report_of(const std::string& folder) {
     out.str("");
     err.str("");
-    const char* argv[] = {"adam", "report", folder.c_str()};
-    return run_cli(3, argv, out, err);
+    const char* argv[] = {"adam", "report", folder.c_str(), "--dossiers", "1"};
+    return run_cli(5, argv, out, err);
   }
   std::string copy;
   std::ostringstream out, err;

@@ -28,13 +28,14 @@ if [ $# -ge 1 ]; then
   cp -r "$1" "$work/run"
   measure "report $(basename "$1")" "$work/run/report" report "$work/run"
   measure "report $(basename "$1") --no-timelapse" "$work/run/report" report "$work/run" --no-timelapse
-  measure "report $(basename "$1") --dossiers 10" "$work/run/report" report "$work/run" --dossiers 10
-  # the same five dossiers made by the report's workers, then one after the other by
-  # `adam inspect` (one process, drawing with llvmpipe's threads), twice, interleaved
+  measure "report $(basename "$1") --dossiers 5" "$work/run/report" report "$work/run" --dossiers 5
+  measure "report $(basename "$1") --no-dossiers" "$work/run/report" report "$work/run" --no-dossiers
+  # five dossiers made by the report's workers, then one after the other by `adam
+  # inspect` (one process, drawing with llvmpipe's threads), twice, interleaved
   ids=$(ls "$work/run/hall_of_fame" | head -5 | sed 's/.*_id0*\([0-9]*\)\.adam/\1/')
   for round in 1 2; do
     start=$(date +%s.%N)
-    "$adam" report "$work/run" --no-timelapse > /dev/null
+    "$adam" report "$work/run" --no-timelapse --dossiers 5 > /dev/null
     with=$(echo "$(date +%s.%N) - $start" | bc)
     start=$(date +%s.%N)
     "$adam" report "$work/run" --no-timelapse --no-dossiers > /dev/null

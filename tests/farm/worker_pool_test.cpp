@@ -87,6 +87,33 @@ TEST(WorkerPool, AnExceptionEndsTheWorkerAndNotTheCaller) {
   EXPECT_EQ(pool.lost_workers(), 1);
 }
 
+// the report's dossiers run the pool from a thread beside others, where it must not fork
+TEST(WorkerPool, WithoutReplacementTheWorkersLeftTakeTheJobsAndNoneIsForked) {
+  const auto serve = [](std::string_view job) -> std::string {
+    if (job == "throw") throw std::runtime_error("bad job");
+    return std::string(job);
+  };
+  PoolOptions options{2, 10.0};
+  options.replace_lost = false;
+  WorkerPool two(serve, options);
+  const std::vector<int> pids = two.worker_pids();
+  std::vector<Reply> replies;
+  std::thread beside([&] { replies = two.run({"a", "throw", "b", "c", "d"}); });
+  beside.join();
+  EXPECT_EQ(replies.at(1).failure, "worker crashed (exit status 4)");
+  for (const std::size_t k : {0u, 2u, 3u, 4u}) EXPECT_EQ(replies.at(k).bytes, std::string(1, "a?bcd"[k]));
+  ASSERT_EQ(two.worker_pids().size(), 1u);
+  EXPECT_TRUE(two.worker_pids()[0] == pids[0] || two.worker_pids()[0] == pids[1]) << "a worker was forked";
+
+  options.workers = 1;
+  WorkerPool one(serve, options);
+  replies = one.run({"a", "throw", "b"});
+  EXPECT_EQ(replies.at(0).bytes, "a");
+  EXPECT_EQ(replies.at(1).failure, "worker crashed (exit status 4)");
+  EXPECT_EQ(replies.at(2).failure, "no worker left (the others were lost)");
+  EXPECT_TRUE(one.worker_pids().empty());
+}
+
 // the precondition of a safe fork, as the report checks it before starting workers
 TEST(WorkerPool, ThreadCountSeesEveryThreadOfThisProcess) {
   EXPECT_EQ(core::thread_count(), 1);

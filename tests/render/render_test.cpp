@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <utility>
+#include <vector>
 
 #include "render/camera.h"
 #include "render/renderer.h"
@@ -195,6 +197,36 @@ TEST(Renderer, MultisamplingSmoothsEdges) {
   }
   EXPECT_GT(differ, 50);
   EXPECT_LT(total / static_cast<double>(one.rgb.size()), 1.5);
+}
+
+// the shadow map is kept while the same moment is drawn from another camera, and drawn
+// again when what casts or the light changes: each picture equals a fresh renderer's
+TEST(Renderer, EachPictureIsAFreshRenderersWhateverWasDrawnBefore) {
+  RendererDef def;
+  def.width = kWidth;
+  def.height = kHeight;
+  const auto make = [&] {
+    auto r = Renderer::create(def, builtin_shaders());
+    EXPECT_TRUE(r.ok()) << core::format_all(r.diagnostics());
+    return std::move(r).value();
+  };
+  const Scene first = known_scene();
+  Scene other_camera = first;
+  other_camera.camera.eye = first.camera.eye + core::Vec3(0.3, -0.2, 0.1);
+  Scene moved = other_camera;
+  moved.cubes[3].pose.position += core::Vec3(0.05, 0.0, 0.0);
+  Scene other_light = moved;
+  other_light.light_direction = {-0.3, 0.35, -1.0};
+  Renderer kept = make();
+  ASSERT_TRUE(kept.render(first).ok());
+  const std::vector<std::pair<const char*, const Scene*>> after = {
+      {"another camera", &other_camera}, {"a cube moved", &moved}, {"another light", &other_light}};
+  for (const auto& [what, scene] : after) {
+    auto drawn = kept.render(*scene);
+    auto fresh = make().render(*scene);
+    ASSERT_TRUE(drawn.ok() && fresh.ok());
+    EXPECT_TRUE(drawn->rgb == fresh->rgb) << what;
+  }
 }
 
 }  // namespace
