@@ -54,6 +54,12 @@ int run_report(const ReportOptions& options, std::ostream& out, std::ostream& er
     // one process at a time in a run folder
     auto lock = runs::RunLock::acquire(options.run_dir);
     if (!lock) return fail(err, lock.diagnostics());
+    // a minute's work on 2 cores: say what is coming
+    err << "writing the report of " << options.run_dir
+        << (options.dossiers > 0 ? " with the dossiers of the hall of fame's first " + std::to_string(options.dossiers) +
+                                       " robots and their race"
+                                 : std::string(" without dossiers"))
+        << (options.no_timelapse ? "" : ", and the timelapse") << "\n";
     return write_report(options.run_dir, out, err, !options.no_timelapse, options.dossiers);
   }
   return write_report(options.run_dir, out, err);  // says that it is no run folder
