@@ -216,11 +216,12 @@ void WorkerPool::send_jobs(Batch& batch) {
     if (w.job >= 0 || (w.pid < 0 && !m_options.replace_lost)) continue;
     const std::string& job = batch.jobs[batch.next];
     // a worker that is gone before it got the job (killed while idle) is not the job's
-    // fault: the job gets one more try with a fresh worker
+    // fault: the job gets one more try with a fresh worker, or waits for one of those left
     if (!hand_over(w, batch.next, job)) {
       stop(w, false);
       ++m_lost;
-      if (!m_options.replace_lost || !hand_over(w, batch.next, job)) lose(batch, w, false, "");
+      if (!m_options.replace_lost) continue;  // the job waits for a worker left
+      if (!hand_over(w, batch.next, job)) lose(batch, w, false, "");
     }
     ++batch.next;
   }

@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <atomic>
+#include <csignal>
 #include <chrono>
 #include <cstdlib>
 #include <stdexcept>
@@ -112,6 +113,16 @@ TEST(WorkerPool, WithoutReplacementTheWorkersLeftTakeTheJobsAndNoneIsForked) {
   EXPECT_EQ(replies.at(1).failure, "worker crashed (exit status 4)");
   EXPECT_EQ(replies.at(2).failure, "no worker left (the others were lost)");
   EXPECT_TRUE(one.worker_pids().empty());
+
+  // a worker killed while idle leaves its jobs to the other
+  options.workers = 2;
+  WorkerPool idle(serve, options);
+  ::kill(idle.worker_pids().at(0), SIGKILL);
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  replies = idle.run({"a", "b", "c"});
+  for (std::size_t k = 0; k < 3; ++k) EXPECT_EQ(replies.at(k).bytes, std::string(1, "abc"[k])) << replies[k].failure;
+  EXPECT_EQ(idle.worker_pids().size(), 1u);
+  EXPECT_EQ(idle.lost_workers(), 1);
 }
 
 // the precondition of a safe fork, as the report checks it before starting workers
