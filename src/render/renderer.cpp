@@ -133,7 +133,8 @@ struct ShadowKey {
 
   bool operator==(const ShadowKey& o) const {
     const auto same = [](const std::vector<Instance>& a, const std::vector<Instance>& b) {
-      return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(Instance)) == 0;
+      return a.size() == b.size() &&
+             (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(Instance)) == 0);
     };
     return valid && o.valid && light == o.light && same(cubes, o.cubes) && same(rods, o.rods);
   }
