@@ -103,7 +103,6 @@ int evolve(runs::RunSession& s, evo::Evaluator& pool, int workers, const EvolveO
   if (!options.no_report) {
     // the session holds the folder's lock, so the report is written under it
     progress.say("writing the report: the hall of fame's dossiers, their race, the timelapse");
-    progress.finish();
     if (const int reported = write_report(s.dir(), out, err); reported != kExitOk) {
       if (core::InterruptGuard::interrupted())
         err << "adam: the run is complete; make its report with 'adam report " << s.dir() << "'\n";

@@ -375,11 +375,12 @@ Frame Renderer::Impl::set_up(const Scene& drawn) {
 
   // about two pixels at least, whatever the distance
   const double pixel_per_metre = 2.0 * std::tan(core::deg_to_rad(camera.fov_y) / 2.0) / h;
-  const detail::Instances instances = detail::make_instances(drawn, 2.0 * pixel_per_metre);
+  detail::Instances instances = detail::make_instances(drawn, 2.0 * pixel_per_metre);
   fill(cubes, instances.cubes);
   fill(trail, instances.trail);
   fill(rods, instances.rods);
-  shadow_wanted = {frame.light.view_projection, instances.cubes, instances.rods, true};
+  // the instances are in GL's buffers now: the key takes them over
+  shadow_wanted = {frame.light.view_projection, std::move(instances.cubes), std::move(instances.rods), true};
 
   // the shadow patch, then a square of ground around the point looked at that reaches
   // far into the horizon fog
@@ -420,7 +421,7 @@ void Renderer::Impl::draw_shadow_map(const Frame& frame) {
   draw(rods);
   glDisable(GL_POLYGON_OFFSET_FILL);
   glBindTexture(GL_TEXTURE_2D, shadow_map);
-  shadow_drawn = shadow_wanted;
+  std::swap(shadow_drawn, shadow_wanted);  // the next set_up() refills the wanted key
 }
 
 void Renderer::Impl::use(const Program& p, const Frame& frame) {

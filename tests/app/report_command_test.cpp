@@ -180,6 +180,7 @@ TEST_F(ReportRun, ShowsTheRunsRobots) {
   for (const auto& e : fs::directory_iterator(dir + "/hall_of_fame")) fame_files.push_back(e.path().filename());
   std::sort(fame_files.begin(), fame_files.end());
   ASSERT_GT(fame_files.size(), 1u);
+  static_assert(runs::kDossiersByDefault == runs::kHallOfFame, "the check below expects a dossier for each");
   const auto fame = doc.values("//section[@id='fame']//h3");
   ASSERT_EQ(fame.size(), fame_files.size());
   for (std::size_t i = 0; i < fame.size(); ++i) {
@@ -187,7 +188,7 @@ TEST_F(ReportRun, ShowsTheRunsRobots) {
     EXPECT_EQ(fame[i], "#" + std::to_string(i + 1) + " robot " + id);
     const std::size_t links = doc.count("//section[@id='fame']//li[" + std::to_string(i + 1) +
                                         "]//a[@href='dossiers/" + id + "/index.html']");
-    EXPECT_EQ(links, i < static_cast<std::size_t>(runs::kDossiersByDefault) ? 1u : 0u) << "robot " << id;
+    EXPECT_EQ(links, 1u) << "robot " << id;
   }
   EXPECT_EQ(doc.count("//section[@id='fame']//img"), fame_files.size());
 

@@ -31,21 +31,6 @@ core::Image frame(int w, int h, int k) {
   return image;
 }
 
-class Video : public ::testing::Test {
- protected:
-  void SetUp() override {
-    char tmpl[] = "/tmp/adam_video_XXXXXX";
-    dir = mkdtemp(tmpl);
-  }
-  void TearDown() override { fs::remove_all(dir); }
-  int files() const {
-    int n = 0;
-    for (const auto& e : fs::directory_iterator(dir)) n += e.is_regular_file() ? 1 : 0;
-    return n;
-  }
-  std::string dir;
-};
-
 VideoDef small(double fps = 30.0) {
   VideoDef def;
   def.width = 160;
@@ -53,6 +38,29 @@ VideoDef small(double fps = 30.0) {
   def.fps = fps;
   return def;
 }
+
+class Video : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    char tmpl[] = "/tmp/adam_video_XXXXXX";
+    dir = mkdtemp(tmpl);
+  }
+  void TearDown() override { fs::remove_all(dir); }
+  // a movie of `count` frames of frame(), written and finished
+  void film(const std::string& path, const VideoDef& def, int count) {
+    auto writer = VideoWriter::open(path, def);
+    ASSERT_TRUE(writer.ok()) << core::format_all(writer.diagnostics());
+    for (int k = 0; k < count; ++k) ASSERT_TRUE(writer->write(frame(def.width, def.height, k)).ok());
+    const auto finished = writer->finish();
+    ASSERT_TRUE(finished.ok()) << core::format_all(finished.diagnostics());
+  }
+  int files() const {
+    int n = 0;
+    for (const auto& e : fs::directory_iterator(dir)) n += e.is_regular_file() ? 1 : 0;
+    return n;
+  }
+  std::string dir;
+};
 
 TEST_F(Video, WritesH264InMp4WithEveryFrame) {
   const std::string path = dir + "/movie.mp4";
@@ -84,10 +92,7 @@ TEST_F(Video, WritesH264InMp4WithEveryFrame) {
 
 TEST_F(Video, AnMp4HasItsIndexBeforeItsDataAndStillDecodes) {
   const std::string path = dir + "/fast.mp4";
-  auto writer = VideoWriter::open(path, small());
-  ASSERT_TRUE(writer.ok()) << core::format_all(writer.diagnostics());
-  for (int k = 0; k < 40; ++k) ASSERT_TRUE(writer->write(frame(160, 120, k)).ok());
-  ASSERT_TRUE(writer->finish().ok());
+  ASSERT_NO_FATAL_FAILURE(film(path, small(), 40));
   EXPECT_EQ(files(), 1) << "neither temporary file is left";
 
   const auto boxes = testing::mp4_top_level_boxes(path);
@@ -121,10 +126,7 @@ TEST_F(Video, TheFastStartCopyOfSomethingNotAMovieFails) {
 // broken itself, and says so
 TEST_F(Video, AFastStartCopyThatCannotBeWrittenSaysTheMovieIsWhole) {
   const std::string path = dir + "/movie.mp4";
-  auto writer = VideoWriter::open(path, small(30.0));
-  ASSERT_TRUE(writer.ok());
-  for (int k = 0; k < 10; ++k) ASSERT_TRUE(writer->write(frame(160, 120, k)).ok());
-  ASSERT_TRUE(writer->finish().ok());
+  ASSERT_NO_FATAL_FAILURE(film(path, small(), 10));
   const detail::Remux r = detail::remux_faststart(path, dir + "/no/such/folder/out.mp4");
   EXPECT_NE(r.failure.find("cannot open the fast-start movie for writing"), std::string::npos) << r.failure;
   EXPECT_FALSE(r.input_broken);
@@ -132,10 +134,7 @@ TEST_F(Video, AFastStartCopyThatCannotBeWrittenSaysTheMovieIsWhole) {
 
 TEST_F(Video, TheFrameRateSetsTheLength) {
   const std::string path = dir + "/slow.mp4";
-  auto writer = VideoWriter::open(path, small(10.0));
-  ASSERT_TRUE(writer.ok());
-  for (int k = 0; k < 20; ++k) ASSERT_TRUE(writer->write(frame(160, 120, k)).ok());
-  ASSERT_TRUE(writer->finish().ok());
+  ASSERT_NO_FATAL_FAILURE(film(path, small(10.0), 20));
   const auto duration = testing::run_command("ffprobe -v error -show_entries format=duration -of csv=p=0 '" + path + "'");
   EXPECT_NEAR(std::stod(duration), 2.0, 0.11);
 }
