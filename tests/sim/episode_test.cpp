@@ -5,6 +5,8 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <string>
+#include <string_view>
 
 #include "robot/assemble.h"
 #include "script/script.h"
@@ -141,22 +143,30 @@ TEST(Episode, HalfTheStepChangesNoExampleByTenPercent) {
   }
 }
 
-// the quadruped's direction is its control's: with each knee lifting on the other half
-// of its hip's swing it walks as far the other way
-TEST(Episode, QuadrupedWalksWhereItsControlSends) {
-  const auto loaded = script::load(testing::read_file(testing::source_path("examples/quadruped.adam")), "q.adam");
+// a walker's direction is its control's: with the modules named by `suffix` (the knees of
+// the quadruped, the ankles of the biped) half a period later it walks as far the other
+// way, within `off` degrees
+void expect_control_sends(const char* name, std::string_view suffix, double off) {
+  SCOPED_TRACE(name);
+  const auto loaded = script::load(testing::read_file(testing::source_path(std::string("examples/") + name + ".adam")), name);
   ASSERT_TRUE(loaded.ok());
   const robot::Robot& forward = loaded->robot;
   robot::Robot backward = forward;
   for (std::size_t i = 0; i < backward.modules.size(); ++i)
-    if (loaded->paths[i].ends_with(".knee")) backward.modules[i].phase = std::fmod(backward.modules[i].phase + 180, 360);
+    if (loaded->paths[i].ends_with(suffix)) backward.modules[i].phase = std::fmod(backward.modules[i].phase + 180, 360);
   const auto f = simulate(forward, Settings{});
   const auto b = simulate(backward, Settings{});
   const core::Vec3 df = f.final_com - f.start_com, db = b.final_com - b.start_com;
   EXPECT_GT(f.distance, 1.0);
   EXPECT_NEAR(b.distance, f.distance, 0.1 * f.distance);
-  EXPECT_LT(df.normalized().dot(db.normalized()), std::cos(core::deg_to_rad(170)));
+  EXPECT_LT(df.normalized().dot(db.normalized()), std::cos(core::deg_to_rad(180 - off)));
 }
+
+TEST(Episode, QuadrupedWalksWhereItsControlSends) { expect_control_sends("quadruped", ".knee", 10); }
+
+// the biped's shuffle drifts about 10 deg away from its pelvis's second cube whichever
+// side it walks to (105 and -99 deg from +x)
+TEST(Episode, BipedWalksWhereItsControlSends) { expect_control_sends("biped", ".ankle", 30); }
 
 TEST(Episode, HugeGainsStopWithAReasonNotACrash) {
   Settings s;
