@@ -4,18 +4,23 @@
 // run; and the same ODE bodies stepped by a bare loop (ODE's own plane and box contacts,
 // QuickStep, motor targets set inline), for the examples and a 20-module snake, with
 // dWorldStep instead of QuickStep too; and whole evaluations as the evolution makes them
-// (robust_evaluations episodes each, one under the earlier defaults). Counters: rtf = simulated seconds per wall second,
+// (robust_evaluations episodes each; under the earlier defaults, tests/bench/earlier_defaults.toml,
+// one). Counters: rtf = simulated seconds per wall second,
 // steps = physics steps per wall second, evals = 11 s episodes per wall second.
 
 #include <benchmark/benchmark.h>
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 
+#include "core/diagnostic.h"
 #include "evo/config.h"
 #include "robot/assemble.h"
+#include "runs/config.h"
 #include "runs/sim_evaluator.h"
 #include "script/script.h"
 #include "sim/detail/world.h"
@@ -61,19 +66,15 @@ const char* name_for(int which) {
   return names[which];
 }
 
-// the [simulation] defaults before the convergence study
-sim::Settings earlier_defaults() {
-  sim::Settings s;
-  s.dt = 0.01;
-  s.self_friction = 1.0;
-  s.motor_stiffness = 5.0;
-  s.motor_damping = 0.05;
-  s.speed_limit = 20.0;
-  s.contact_erp = 0.2;
-  s.contact_layer = 0.0005;
-  s.stop_erp = 0.2;
-  s.stop_cfm = 1e-6;
-  return s;
+// the defaults before the convergence study, as tests/bench/earlier_defaults.toml (which
+// throughput.sh uses too) holds them
+const runs::RunConfig& earlier_defaults() {
+  static const auto config = runs::load_config(std::string(ADAM_SOURCE_DIR) + "/tests/bench/earlier_defaults.toml");
+  if (!config) {
+    std::fputs(core::format_all(config.diagnostics()).c_str(), stderr);
+    std::exit(1);
+  }
+  return *config;
 }
 
 void episodes(benchmark::State& state, const sim::Settings& settings) {
@@ -91,7 +92,7 @@ void episodes(benchmark::State& state, const sim::Settings& settings) {
 }
 
 void BM_AdamEpisode(benchmark::State& state) { episodes(state, sim::Settings{}); }
-void BM_AdamEpisodeEarlierDefaults(benchmark::State& state) { episodes(state, earlier_defaults()); }
+void BM_AdamEpisodeEarlierDefaults(benchmark::State& state) { episodes(state, earlier_defaults().simulation); }
 
 // what the evolution pays per robot: runs::sim_evaluator, robust_evaluations episodes
 void evaluations(benchmark::State& state, const sim::Settings& settings, int robust_evaluations) {
@@ -103,7 +104,9 @@ void evaluations(benchmark::State& state, const sim::Settings& settings, int rob
 }
 
 void BM_AdamEvaluation(benchmark::State& state) { evaluations(state, sim::Settings{}, evo::Config{}.robust_evaluations); }
-void BM_AdamEvaluationEarlierDefaults(benchmark::State& state) { evaluations(state, earlier_defaults(), 1); }
+void BM_AdamEvaluationEarlierDefaults(benchmark::State& state) {
+  evaluations(state, earlier_defaults().simulation, earlier_defaults().evolution.robust_evaluations);
+}
 
 struct Bare {
   dWorldID world;

@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # Evaluations per second of the same evolution at the current physics and at the earlier
 # defaults, in one go: the config as it is (robust evaluations included), then the same
-# config with dt 0.01, the servo, contacts and stops of before the convergence study
-# (docs/physics.md; the same values as earlier_defaults() in tests/bench/sim_bench.cpp)
-# and one evaluation per robot. The rate is the evolution's alone: the evaluations of the
+# config with every key of tests/bench/earlier_defaults.toml (dt 0.01, the servo, contacts
+# and stops of before the convergence study of docs/physics.md, one evaluation per robot;
+# bench_sim reads the same file). The rate is the evolution's alone: the evaluations of the
 # last iteration of log.csv over its wall time, without the hall of fame's verification.
 #   tests/bench/throughput.sh [CONFIG] [ITERATIONS]   (default: examples/paper.toml, its own)
 set -euo pipefail
@@ -14,17 +14,18 @@ iterations=${2:-}
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 
+# sets KEY = VALUE in FILE; a config without the key would measure something else
+set_key() {
+  sed -i "s/^$2 = [^ ]*/$2 = $3/" "$1"
+  grep -qF "$2 = $3" "$1" || { echo "throughput.sh: $config has no '$2' line" >&2; exit 1; }
+}
+
 cp "$config" "$work/now.toml"
-[ -z "$iterations" ] || sed -i "s/^iterations = [0-9]*/iterations = $iterations/" "$work/now.toml"
+[ -z "$iterations" ] || set_key "$work/now.toml" iterations "$iterations"
 cp "$work/now.toml" "$work/earlier.toml"
-earlier=(robust_evaluations=1 dt=0.01 self_friction=1.0 motor_stiffness=5.0 motor_damping=0.05 speed_limit=20.0
-         contact_erp=0.2 contact_layer=0.0005 stop_erp=0.2 stop_cfm=1e-06)
-for kv in "${earlier[@]}"; do
-  key=${kv%%=*} value=${kv#*=}
-  sed -i "s/^$key = [^ ]*/$key = $value/" "$work/earlier.toml"
-  # a config without the key would measure something else
-  grep -q "^$key = $value\( \|$\)" "$work/earlier.toml" || { echo "throughput.sh: $config has no '$key' line" >&2; exit 1; }
-done
+while read -r key _ value; do
+  set_key "$work/earlier.toml" "$key" "$value"
+done < <(grep -E '^[a-z_]+ = ' "$top/tests/bench/earlier_defaults.toml")
 
 printf '%-9s %11s %8s %9s %13s %9s\n' physics evaluations wall_s evals/s mean_modules best_m
 declare -A rate

@@ -24,9 +24,11 @@ robot::Robot load_robot(const std::string& text) {
   return r.ok() ? r->robot : robot::Robot{};
 }
 
-robot::Robot example(const std::string& name) {
-  return load_robot(testing::read_file(testing::source_path("examples/" + name + ".adam")));
+std::string example_text(const std::string& name) {
+  return testing::read_file(testing::source_path("examples/" + name + ".adam"));
 }
+
+robot::Robot example(const std::string& name) { return load_robot(example_text(name)); }
 
 bool same_bits(const Trajectory& a, const Trajectory& b) {
   if (a.frames.size() != b.frames.size()) return false;
@@ -148,7 +150,7 @@ TEST(Episode, HalfTheStepChangesNoExampleByTenPercent) {
 // way, within `off` degrees
 void expect_control_sends(const char* name, std::string_view suffix, double off) {
   SCOPED_TRACE(name);
-  const auto loaded = script::load(testing::read_file(testing::source_path(std::string("examples/") + name + ".adam")), name);
+  const auto loaded = script::load(example_text(name), name);
   ASSERT_TRUE(loaded.ok());
   const robot::Robot& forward = loaded->robot;
   robot::Robot backward = forward;
