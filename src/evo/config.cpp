@@ -56,6 +56,8 @@ const std::vector<ConfigField>& config_fields() {
        ADAM_REAL(genes.min_frequency)},
       {"genes.max_frequency", "Hz", "highest oscillator frequency (equal to the lowest fixes it)", 0, 10, false, false,
        "genes.min_frequency", nullptr, ADAM_REAL(genes.max_frequency)},
+      {"genes.one_frequency", "", "1: all powered modules of a robot oscillate at one frequency, which mutation moves for all; 0: each at its own",
+       0, 1, true, false, nullptr, nullptr, ADAM_WHOLE(genes.one_frequency)},
       {"max_modules", "", "most modules of any robot; a child above it is replaced", 1, 200, true, false, nullptr,
        nullptr, ADAM_WHOLE(max_modules)},
       {"max_random_modules", "", "most modules of a random robot", 1, 200, true, false, nullptr, "max_modules",

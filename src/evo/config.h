@@ -16,6 +16,9 @@ struct GeneRanges {
   double max_amplitude = 60.0;  ///< deg, amplitudes are in [0, max_amplitude]; in [0, 180]
   double min_frequency = 0.5;   ///< Hz, in [0, 10]
   double max_frequency = 2.0;   ///< Hz, in [min_frequency, 10]; equal to min_frequency fixes it
+  /// 1: the powered modules of a robot oscillate at one frequency, the robot's (that of its
+  /// first powered module), which mutation moves for all of them; 0: each at its own
+  int one_frequency = 0;
 
   bool operator==(const GeneRanges&) const = default;
 };

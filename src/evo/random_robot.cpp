@@ -37,6 +37,17 @@ void randomize_control(robot::Module& module, core::Rng& rng, const GeneRanges& 
   module.phase = rng.uniform(0.0, 360.0);
 }
 
+std::optional<double> first_frequency(const robot::Robot& robot) {
+  for (const auto& m : robot.modules)
+    if (m.kind == robot::Kind::powered) return m.frequency;
+  return std::nullopt;
+}
+
+void set_frequency(robot::Robot& robot, double hz) {
+  for (auto& m : robot.modules)
+    if (m.kind == robot::Kind::powered) m.frequency = hz;
+}
+
 robot::Module random_module(core::Rng& rng, const GeneRanges& genes) {
   robot::Module m;
   m.kind = static_cast<robot::Kind>(rng.below(robot::kKindCount));
@@ -74,7 +85,9 @@ robot::Robot random_robot(core::Rng& rng, const Config& config) {
         break;
       }
     }
-    if (!stuck && robot::is_valid(robot, config.geometry, limits)) return robot;
+    if (stuck || !robot::is_valid(robot, config.geometry, limits)) continue;
+    if (const auto hz = first_frequency(robot); hz && config.genes.one_frequency) set_frequency(robot, *hz);
+    return robot;
   }
 }
 

@@ -15,6 +15,19 @@ namespace {
 using testing::analytic_fitness;
 using testing::small_config;
 
+// `bytes` as an older version wrote them: without the last `dropped` bytes of the payload,
+// with that version's number, size and checksum
+std::string as_older(std::string bytes, std::size_t dropped, std::uint32_t version) {
+  bytes = bytes.substr(0, bytes.size() - dropped - 8);
+  bytes[8] = static_cast<char>(version);
+  core::ByteWriter size;
+  size.u64(bytes.size() - 20);  // the payload after magic, version and size
+  bytes.replace(12, 8, size.bytes());
+  core::ByteWriter sum;
+  sum.u64(core::fnv1a64(bytes));
+  return bytes + sum.bytes();
+}
+
 Evolution started(const Config& c, std::uint64_t seed, Evaluator& e, int iterations) {
   auto run = Evolution::create(c, seed);
   EXPECT_TRUE(run.ok());
@@ -119,20 +132,26 @@ TEST(Checkpoint, TheContextTravelsAndAVersion2CheckpointStillReads) {
   // the same state as version 2 wrote it: no context after the failures
   GaState old = back->state();
   old.context.clear();
-  std::string v2 = encode_checkpoint(old);
-  // drops the empty context (4 bytes), robust_evaluations (4) and the checksum (8)
-  v2 = v2.substr(0, v2.size() - 16);
-  v2[8] = static_cast<char>(kCheckpointVersionWithoutContext);
-  core::ByteWriter size;
-  size.u64(v2.size() - 20);  // the payload after magic, version and size
-  v2.replace(12, 8, size.bytes());
-  core::ByteWriter sum;
-  sum.u64(core::fnv1a64(v2));
-  const auto read = decode_checkpoint(v2 + sum.bytes());
+  // without the empty context (4 bytes), robust_evaluations (4) and one_frequency (4)
+  const auto read = decode_checkpoint(as_older(encode_checkpoint(old), 12, kCheckpointVersionWithoutContext));
   ASSERT_TRUE(read.ok()) << core::format_all(read.diagnostics());
   EXPECT_TRUE(read->context.empty());
   EXPECT_EQ(read->config.robust_evaluations, 1);  // what a run of that version evaluated with
+  EXPECT_EQ(read->config.genes.one_frequency, 0);  // and how it drew frequencies
   EXPECT_EQ(read->population, old.population);
+}
+
+TEST(Checkpoint, AVersion4CheckpointDrewAFrequencyPerModule) {
+  FunctionEvaluator eval(analytic_fitness);
+  Config c = small_config(4, 2);
+  c.robust_evaluations = 3;
+  c.genes.one_frequency = 1;
+  const GaState now = started(c, 53, eval, 1).state();
+  const auto read = decode_checkpoint(as_older(encode_checkpoint(now), 4, kCheckpointVersionWithoutOneFrequency));
+  ASSERT_TRUE(read.ok()) << core::format_all(read.diagnostics());
+  EXPECT_EQ(read->config.genes.one_frequency, 0);
+  EXPECT_EQ(read->config.robust_evaluations, 3);
+  EXPECT_EQ(read->population, now.population);
 }
 
 TEST(Checkpoint, AConsistentlyForgedStateIsStillChecked) {
@@ -154,7 +173,7 @@ TEST(Checkpoint, EveryConfigFieldSurvives) {
   c.iterations = 9;
   c.crossover_rate = 0.25;
   c.mutation = {0.5, 0.11, 0.12, 0.13, 0.14, 0.21, 0.22, 0.23, 0.24, 0.31, 0.32};
-  c.genes = {45, 0.75, 1.5};
+  c.genes = {45, 0.75, 1.5, 1};
   c.min_random_modules = 3;
   c.max_random_modules = 5;
   c.max_modules = 11;

@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <set>
+
 #include "evo/random_robot.h"
 #include "evo_test_util.h"
 
@@ -85,6 +88,56 @@ TEST(Mutation, NumbersChangeAndStayInTheirRanges) {
       expect_genes_in_range(m, c);
     }
   }
+}
+
+int powered(const robot::Robot& r) {
+  int n = 0;
+  for (const auto& m : r.modules) n += m.kind == robot::Kind::powered;
+  return n;
+}
+
+TEST(Mutation, OneFrequencyMovesForTheWholeRobot) {
+  Config c;  // the default rates: new modules, new kinds and grafted limbs among them
+  c.genes.one_frequency = 1;
+  core::Rng rng(5);
+  int moved = 0, kept_by_newcomers = 0;
+  for (auto r : some_robots(300, 5)) {
+    const auto before = first_frequency(r);
+    for (int round = 0; round < 5; ++round) {
+      const auto hz = first_frequency(r);
+      const int powered_before = powered(r);
+      mutate(r, rng, c);
+      const auto after = first_frequency(r);
+      for (const auto& m : r.modules) {
+        if (m.kind != robot::Kind::powered) continue;
+        ASSERT_EQ(m.frequency, *after);
+      }
+      if (hz && after) {
+        EXPECT_LE(std::abs(*after - *hz), 0.5);  // one Gaussian step of 5 % of 1.5 Hz, not a new draw
+        kept_by_newcomers += powered(r) > powered_before;
+      }
+    }
+    moved += before && first_frequency(r) && *first_frequency(r) != *before;
+  }
+  EXPECT_GT(moved, 100);
+  EXPECT_GT(kept_by_newcomers, 10);  // modules powered or grown took the robot's frequency
+}
+
+TEST(Mutation, OneFrequencyPerModuleWhenAsked) {
+  Config c = quiet();  // genes.one_frequency = 0, the default
+  c.mutation.number_rate = 1;
+  core::Rng rng(6);
+  int apart = 0;
+  for (auto r : some_robots(200, 6)) {
+    robot::Robot shared = r;
+    set_frequency(shared, 1.0);
+    mutate(shared, rng, c);
+    std::set<double> f;
+    for (const auto& m : shared.modules)
+      if (m.kind == robot::Kind::powered) f.insert(m.frequency);
+    apart += f.size() > 1;
+  }
+  EXPECT_GT(apart, 50);  // each module's frequency took its own draw
 }
 
 TEST(Mutation, DeletionRemovesALimbNeverTheRoot) {

@@ -48,6 +48,38 @@ TEST(RandomRobot, KindsFacesAndValuesVary) {
   EXPECT_EQ(orients.size(), 4u);
 }
 
+// the frequencies of a robot's powered modules, each once
+std::set<double> frequencies(const robot::Robot& r) {
+  std::set<double> out;
+  for (const auto& m : r.modules)
+    if (m.kind == robot::Kind::powered) out.insert(m.frequency);
+  return out;
+}
+
+TEST(RandomRobot, OneFrequencyPerRobotOrOnePerModule) {
+  Config one;
+  one.genes.one_frequency = 1;
+  const Config each;  // a frequency per module, the default
+  int several = 0;
+  std::set<double> robots;
+  for (int i = 0; i < 200; ++i) {
+    core::Rng a = stream(9, 0, i, Purpose::initial_robot);
+    core::Rng b = stream(9, 0, i, Purpose::initial_robot);
+    const robot::Robot shared = random_robot(a, one), own = random_robot(b, each);
+    const std::set<double> f = frequencies(shared);
+    EXPECT_LE(f.size(), 1u);
+    if (!f.empty()) robots.insert(*f.begin());
+    several += frequencies(own).size() > 1;
+    // the same draws: only the frequencies differ
+    ASSERT_EQ(shared.modules.size(), own.modules.size());
+    if (first_frequency(own)) {
+      EXPECT_EQ(first_frequency(shared), first_frequency(own));
+    }
+  }
+  EXPECT_GT(several, 50);         // per module, a robot's powered modules mostly differ
+  EXPECT_GT(robots.size(), 100u);  // and the robot's one frequency is drawn anew for each
+}
+
 TEST(RandomRobot, SameStreamSameRobot) {
   const Config c;
   core::Rng a = stream(9, 0, 3, Purpose::initial_robot);

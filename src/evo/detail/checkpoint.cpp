@@ -222,6 +222,7 @@ std::string encode_checkpoint(const GaState& s) {
   write_list(payload, s.failures, write_failure);
   payload.str(s.context);
   payload.i32(s.config.robust_evaluations);
+  payload.i32(s.config.genes.one_frequency);
 
   core::ByteWriter out;
   out.raw(kMagic);
@@ -272,7 +273,8 @@ core::Result<GaState> decode_checkpoint(std::string_view bytes, const std::strin
   s.bests = read_list<NewBest>(in, 8, read_best);
   s.failures = read_list<Failure>(in, 12, read_failure);
   if (version >= kCheckpointVersionWithoutRobust) s.context = in.str();
-  s.config.robust_evaluations = version >= kCheckpointVersion ? in.i32() : 1;
+  s.config.robust_evaluations = version >= kCheckpointVersionWithoutOneFrequency ? in.i32() : 1;
+  s.config.genes.one_frequency = version >= kCheckpointVersion ? in.i32() : 0;
   if (!in.ok() || !in.at_end()) return refuse("its contents are malformed");
   const core::Diagnostics config_problems = validate(s.config);
   if (!config_problems.empty()) return refuse("its config is invalid: " + config_problems.front().message);

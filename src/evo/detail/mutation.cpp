@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "evo/detail/placement.h"
 #include "evo/random_robot.h"
@@ -102,7 +103,9 @@ void mutate_modules(robot::Robot& robot, core::Rng& rng, const Config& config, M
   }
 }
 
-void mutate_numbers(robot::Robot& robot, core::Rng& rng, const Config& config, MutationCounts& counts) {
+// `before`: the robot's frequency as the mutation found it
+void mutate_numbers(robot::Robot& robot, std::optional<double> before, core::Rng& rng, const Config& config,
+                    MutationCounts& counts) {
   const MutationConfig& m = config.mutation;
   const GeneRanges& g = config.genes;
   const auto apply = [&](double& value, double next) {
@@ -115,20 +118,32 @@ void mutate_numbers(robot::Robot& robot, core::Rng& rng, const Config& config, M
     if (mod.kind != robot::Kind::powered) continue;
     if (rng.chance(m.number_rate))
       apply(mod.amplitude, perturb_clamped(mod.amplitude, 0.0, g.max_amplitude, m.amplitude_sigma, rng));
-    if (rng.chance(m.number_rate))
+    if (!g.one_frequency && rng.chance(m.number_rate))
       apply(mod.frequency,
             perturb_clamped(mod.frequency, g.min_frequency, g.max_frequency, m.frequency_sigma, rng));
     if (rng.chance(m.number_rate)) apply(mod.phase, perturb_phase(mod.phase, m.phase_sigma, rng));
   }
+  if (!g.one_frequency) return;
+  // one draw moves the robot's frequency; a module powered or grown just now, or
+  // grafted from another robot, takes it instead of bringing its own
+  std::optional<double> hz = before ? before : first_frequency(robot);
+  if (!hz) return;
+  if (rng.chance(m.number_rate)) {
+    const double next = perturb_clamped(*hz, g.min_frequency, g.max_frequency, m.frequency_sigma, rng);
+    if (next != *hz) ++counts.numbers;
+    hz = next;
+  }
+  set_frequency(robot, *hz);
 }
 
 }  // namespace
 
 MutationCounts mutate(robot::Robot& robot, core::Rng& rng, const Config& config) {
   MutationCounts counts;
+  const std::optional<double> frequency = first_frequency(robot);
   mutate_structure(robot, rng, config, counts);
   mutate_modules(robot, rng, config, counts);
-  mutate_numbers(robot, rng, config, counts);
+  mutate_numbers(robot, frequency, rng, config, counts);
   robot::clear_unused_control(robot);
   return counts;
 }

@@ -1,8 +1,9 @@
 #pragma once
 // Mutation of a genome in place: structure first (a limb removed, a module grown), then
 // per module a new joint kind, parent face, child face and orient, then Gaussian noise on
-// every number. The result may be invalid (modules that intersect, too many modules);
-// the caller checks it.
+// every number. Under genes.one_frequency the robot's frequency is one number: one draw
+// moves it, and every powered module, old or new, oscillates at it. The result may be
+// invalid (modules that intersect, too many modules); the caller checks it.
 //
 // A grown module goes on a free face, one that holds nothing and that no other module
 // blocks, and a new parent face, child face or orient swings a limb to where it fits
