@@ -76,7 +76,7 @@ TEST(RandomRobot, OneFrequencyPerRobotOrOnePerModule) {
       EXPECT_EQ(first_frequency(shared), first_frequency(own));
     }
   }
-  EXPECT_GT(several, 50);         // per module, a robot's powered modules mostly differ
+  EXPECT_GT(several, 50);          // per module, a robot's powered modules often differ
   EXPECT_GT(robots.size(), 100u);  // and the robot's one frequency is drawn anew for each
 }
 
