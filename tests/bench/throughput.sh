@@ -17,7 +17,7 @@ trap 'rm -rf "$work"' EXIT
 # sets KEY = VALUE in FILE; a config without the key would measure something else
 set_key() {
   sed -i "s/^$2 = [^ ]*/$2 = $3/" "$1"
-  grep -qF "$2 = $3" "$1" || { echo "throughput.sh: $config has no '$2' line" >&2; exit 1; }
+  grep -q "^$2 = $3\( \|\$\)" "$1" || { echo "throughput.sh: $config has no '$2' line" >&2; exit 1; }
 }
 
 cp "$config" "$work/now.toml"

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <set>
 
 #include "evo/config.h"
 #include "evo/evaluator.h"
@@ -32,6 +33,14 @@ inline Evaluation analytic_fitness(const robot::Robot& r) {
 /// Whether `r` passes every check of robot::validate under `c`.
 inline bool valid_under(const robot::Robot& r, const Config& c) {
   return robot::is_valid(r, c.geometry, robot::Limits{c.max_modules});
+}
+
+/// The frequencies of the powered modules of `r`, each once.
+inline std::set<double> frequencies(const robot::Robot& r) {
+  std::set<double> out;
+  for (const auto& m : r.modules)
+    if (m.kind == robot::Kind::powered) out.insert(m.frequency);
+  return out;
 }
 
 /// Expects the module's genes within the ranges of `c`, and a module that is not powered

@@ -3,7 +3,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <set>
 
 #include "evo/random_robot.h"
 #include "evo_test_util.h"
@@ -12,6 +11,7 @@ namespace adam::evo {
 namespace {
 
 using testing::expect_genes_in_range;
+using testing::frequencies;
 using testing::valid_under;
 
 // a config whose mutation does nothing at all
@@ -108,10 +108,7 @@ TEST(Mutation, OneFrequencyMovesForTheWholeRobot) {
       const int powered_before = powered(r);
       mutate(r, rng, c);
       const auto after = first_frequency(r);
-      for (const auto& m : r.modules) {
-        if (m.kind != robot::Kind::powered) continue;
-        ASSERT_EQ(m.frequency, *after);
-      }
+      ASSERT_LE(frequencies(r).size(), 1u);
       if (hz && after) {
         EXPECT_LE(std::abs(*after - *hz), 0.5);  // one Gaussian step of 5 % of 1.5 Hz, not a new draw
         kept_by_newcomers += powered(r) > powered_before;
@@ -132,10 +129,7 @@ TEST(Mutation, OneFrequencyPerModuleWhenAsked) {
     robot::Robot shared = r;
     set_frequency(shared, 1.0);
     mutate(shared, rng, c);
-    std::set<double> f;
-    for (const auto& m : shared.modules)
-      if (m.kind == robot::Kind::powered) f.insert(m.frequency);
-    apart += f.size() > 1;
+    apart += frequencies(shared).size() > 1;
   }
   EXPECT_GT(apart, 50);  // each module's frequency took its own draw
 }

@@ -11,6 +11,7 @@ namespace adam::evo {
 namespace {
 
 using testing::expect_genes_in_range;
+using testing::frequencies;
 using testing::valid_under;
 
 TEST(RandomRobot, ValidAndWithinTheSizeRange) {
@@ -46,14 +47,6 @@ TEST(RandomRobot, KindsFacesAndValuesVary) {
   EXPECT_EQ(parent_faces.size(), 10u);
   EXPECT_EQ(child_faces.size(), 10u);
   EXPECT_EQ(orients.size(), 4u);
-}
-
-// the frequencies of a robot's powered modules, each once
-std::set<double> frequencies(const robot::Robot& r) {
-  std::set<double> out;
-  for (const auto& m : r.modules)
-    if (m.kind == robot::Kind::powered) out.insert(m.frequency);
-  return out;
 }
 
 TEST(RandomRobot, OneFrequencyPerRobotOrOnePerModule) {
