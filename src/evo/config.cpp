@@ -10,7 +10,7 @@ namespace adam::evo {
 bool operator==(const Config& a, const Config& b) {
   return a.population == b.population && a.iterations == b.iterations && a.crossover_rate == b.crossover_rate &&
          a.mutation == b.mutation && a.genes == b.genes && a.min_random_modules == b.min_random_modules &&
-         a.max_random_modules == b.max_random_modules && a.max_modules == b.max_modules && a.robust_evaluations == b.robust_evaluations && a.workers == b.workers &&
+         a.max_random_modules == b.max_random_modules && a.max_modules == b.max_modules && a.robust_evaluations == b.robust_evaluations && a.protect_new_bodies == b.protect_new_bodies && a.workers == b.workers &&
          a.worker_time_limit == b.worker_time_limit && a.geometry.edge == b.geometry.edge &&
          a.geometry.cube_mass == b.geometry.cube_mass;
 }
@@ -64,6 +64,8 @@ const std::vector<ConfigField>& config_fields() {
        ADAM_WHOLE(max_random_modules)},
       {"min_random_modules", "", "fewest modules of a random robot", 1, 200, true, false, nullptr, "max_random_modules",
        ADAM_WHOLE(min_random_modules)},
+      {"protect_new_bodies", "", "1: a robot is outranked only by one at least as far-going whose body is no older, so a new body lives until its control is tuned; 0: ranks by distance alone",
+       0, 1, true, false, nullptr, nullptr, ADAM_WHOLE(protect_new_bodies)},
       {"robust_evaluations", "", "episodes per robot: the nominal one and the rest under a perturbed heading and friction, the first of them under ODE's exact solver (for robots of at most 12 bodies), the others under another solver seed; the fitness is the least distance",
        1, 16, true, false, nullptr, nullptr, ADAM_WHOLE(robust_evaluations)},
       {"workers", "", "evaluation processes; 0 = one per core (results do not depend on it)", 0, 256, true, false,

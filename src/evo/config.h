@@ -54,6 +54,9 @@ struct Config {
   /// episodes per robot, the nominal one and robust_evaluations - 1 under perturbed
   /// conditions (runs::robust_conditions); the fitness is the least distance; in [1, 16]
   int robust_evaluations = 2;
+  /// 1: members are ranked by fitness and body age together (rank_by_fitness_and_age),
+  /// so a new body is not outranked by older, better tuned ones; 0: by fitness alone
+  int protect_new_bodies = 0;
   // how evaluation is spread (process_pool.h); results do not depend on these, except
   // that an evaluation hitting the time limit scores 0
   int workers = 0;                  ///< evaluation processes, in [0, 256]; 0 = one per core

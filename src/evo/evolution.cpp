@@ -46,6 +46,15 @@ std::vector<Record> ancestors_of(const std::vector<Record>& archive, std::set<st
   return {kept.rbegin(), kept.rend()};
 }
 
+// the ranking that parents and replaced members are drawn by
+Ranking breeding_ranking(const std::vector<Individual>& population, const Config& config, int iteration) {
+  if (!config.protect_new_bodies) return rank_by_fitness(fitness_of(population));
+  std::vector<int> age;
+  age.reserve(population.size());
+  for (const auto& ind : population) age.push_back(iteration - ind.body_born);
+  return rank_by_fitness_and_age(fitness_of(population), age);
+}
+
 }  // namespace
 
 core::Result<Evolution> Evolution::create(const Config& config, std::uint64_t seed) {
@@ -107,7 +116,7 @@ const LogRow& Evolution::step(Evaluator& evaluator) {
   const int iteration = m_state.iteration + 1;
 
   // 1. all children from the population as it is now
-  const Ranking ranking = this->ranking();
+  const Ranking ranking = breeding_ranking(m_state.population, c, iteration);
   std::vector<Child> children;
   std::vector<robot::Robot> robots;
   for (int k = 0; k < c.population; ++k) {
@@ -125,7 +134,7 @@ const LogRow& Evolution::step(Evaluator& evaluator) {
   for (std::size_t k = 0; k < children.size(); ++k) {
     Child& child = children[k];
     Individual ind{m_state.next_id++, std::move(child.parents), child.op, iteration, std::move(child.robot),
-                   results[k].fitness, results[k].failure};
+                   results[k].fitness, results[k].failure, child.body_born};
     if (child.replaced_invalid) ++invalid;
     if (!ind.failure.empty()) {
       ++failed;
@@ -133,7 +142,7 @@ const LogRow& Evolution::step(Evaluator& evaluator) {
     }
     m_state.archive.push_back(record_of(ind));
     core::Rng rng = stream(m_state.seed, iteration, static_cast<int>(k), Purpose::replacement);
-    const int victim = select_replaced(rank_by_fitness(fitness_of(m_state.population)), rng);
+    const int victim = select_replaced(breeding_ranking(m_state.population, c, iteration), rng);
     if (ind.fitness > best) {
       best = ind.fitness;
       m_state.bests.push_back({iteration, ind.id, ind.fitness, ind.robot});

@@ -34,6 +34,7 @@ struct Individual {
   robot::Robot robot;
   double fitness = 0.0;
   std::string failure;                 ///< why the evaluation failed (fitness 0); empty when ok
+  int body_born = 0;                   ///< iteration at which its body (robot::same_body) first appeared
 
   bool operator==(const Individual&) const = default;
 };

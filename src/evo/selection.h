@@ -22,6 +22,12 @@ struct Ranking {
 /// Ranks by fitness, highest first; equal fitness: lower index first; NaN ranks last.
 Ranking rank_by_fitness(const std::vector<double>& fitness);
 
+/// Ranks by layers of non-domination over (fitness, higher is better; age, lower is
+/// better), the first layer first, each layer by fitness as rank_by_fitness does. A member
+/// is outranked only by members that are at least as fit and no older; so the fittest is
+/// rank 0, and a young member is ranked against the members as young as it or younger.
+Ranking rank_by_fitness_and_age(const std::vector<double>& fitness, const std::vector<int>& age);
+
 /// A member drawn with p_s.
 int select_parent(const Ranking& ranking, core::Rng& rng);
 

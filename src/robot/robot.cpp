@@ -105,14 +105,23 @@ namespace {
 bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 }  // namespace
 
-bool identical(const Robot& a, const Robot& b) {
-  if (a.name != b.name || a.modules.size() != b.modules.size()) return false;
+bool same_body(const Robot& a, const Robot& b) {
+  if (a.modules.size() != b.modules.size()) return false;
   for (std::size_t i = 0; i < a.modules.size(); ++i) {
     const Module& x = a.modules[i];
     const Module& y = b.modules[i];
     if (x.kind != y.kind || x.parent != y.parent || x.parent_face != y.parent_face ||
         x.child_face != y.child_face || x.orient != y.orient)
       return false;
+  }
+  return true;
+}
+
+bool identical(const Robot& a, const Robot& b) {
+  if (a.name != b.name || !same_body(a, b)) return false;
+  for (std::size_t i = 0; i < a.modules.size(); ++i) {
+    const Module& x = a.modules[i];
+    const Module& y = b.modules[i];
     if (!same_bits(x.angle, y.angle) || !same_bits(x.amplitude, y.amplitude) ||
         !same_bits(x.frequency, y.frequency) || !same_bits(x.phase, y.phase))
       return false;

@@ -75,6 +75,10 @@ std::vector<std::string> default_names(const Robot& robot);
 /// robots that behave the same compare equal and print the same.
 void clear_unused_control(Robot& robot);
 
+/// The same body: the same modules, kinds and attachments, whatever their initial angles
+/// and control.
+bool same_body(const Robot& a, const Robot& b);
+
 /// Bitwise equality of every double (distinguishes 0.0 from -0.0), for round-trip tests.
 bool identical(const Robot& a, const Robot& b);
 

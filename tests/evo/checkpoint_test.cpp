@@ -28,6 +28,12 @@ std::string as_older(std::string bytes, std::size_t dropped, std::uint32_t versi
   return bytes + sum.bytes();
 }
 
+// the population as a version without body ages reads it: each body as old as its member
+std::vector<Individual> bodies_born_with_members(std::vector<Individual> population) {
+  for (auto& ind : population) ind.body_born = ind.born;
+  return population;
+}
+
 Evolution started(const Config& c, std::uint64_t seed, Evaluator& e, int iterations) {
   auto run = Evolution::create(c, seed);
   EXPECT_TRUE(run.ok());
@@ -132,13 +138,15 @@ TEST(Checkpoint, TheContextTravelsAndAVersion2CheckpointStillReads) {
   // the same state as version 2 wrote it: no context after the failures
   GaState old = back->state();
   old.context.clear();
-  // without the empty context (4 bytes), robust_evaluations (4) and one_frequency (4)
-  const auto read = decode_checkpoint(as_older(encode_checkpoint(old), 12, kCheckpointVersionWithoutContext));
+  // without the empty context (4 bytes), robust_evaluations (4), one_frequency (4),
+  // protect_new_bodies (4) and the four members' body_born (4 each)
+  const auto read = decode_checkpoint(as_older(encode_checkpoint(old), 32, kCheckpointVersionWithoutContext));
   ASSERT_TRUE(read.ok()) << core::format_all(read.diagnostics());
   EXPECT_TRUE(read->context.empty());
   EXPECT_EQ(read->config.robust_evaluations, 1);  // what a run of that version evaluated with
   EXPECT_EQ(read->config.genes.one_frequency, 0);  // and how it drew frequencies
-  EXPECT_EQ(read->population, old.population);
+  EXPECT_EQ(read->config.protect_new_bodies, 0);   // and how it ranked
+  EXPECT_EQ(read->population, bodies_born_with_members(old.population));
 }
 
 TEST(Checkpoint, AVersion4CheckpointDrewAFrequencyPerModule) {
@@ -147,11 +155,32 @@ TEST(Checkpoint, AVersion4CheckpointDrewAFrequencyPerModule) {
   c.robust_evaluations = 3;
   c.genes.one_frequency = 1;
   const GaState now = started(c, 53, eval, 1).state();
-  const auto read = decode_checkpoint(as_older(encode_checkpoint(now), 4, kCheckpointVersionWithoutOneFrequency));
+  const auto read = decode_checkpoint(as_older(encode_checkpoint(now), 24, kCheckpointVersionWithoutOneFrequency));
   ASSERT_TRUE(read.ok()) << core::format_all(read.diagnostics());
   EXPECT_EQ(read->config.genes.one_frequency, 0);
   EXPECT_EQ(read->config.robust_evaluations, 3);
-  EXPECT_EQ(read->population, now.population);
+  EXPECT_EQ(read->population, bodies_born_with_members(now.population));
+}
+
+TEST(Checkpoint, BodyAgesTravelAndAVersion5CheckpointRankedByFitnessAlone) {
+  FunctionEvaluator eval(analytic_fitness);
+  Config c = small_config(20, 8);
+  c.protect_new_bodies = 1;
+  const GaState now = started(c, 54, eval, 8).state();
+  // some member keeps a body older than itself, or the test would show nothing
+  ASSERT_TRUE(std::any_of(now.population.begin(), now.population.end(),
+                          [](const Individual& ind) { return ind.body_born < ind.born; }));
+  const auto back = decode_checkpoint(encode_checkpoint(now));
+  ASSERT_TRUE(back.ok()) << core::format_all(back.diagnostics());
+  EXPECT_EQ(back->population, now.population);
+  EXPECT_EQ(back->config.protect_new_bodies, 1);
+
+  // without protect_new_bodies (4 bytes) and the 20 body_born (4 each)
+  const auto read = decode_checkpoint(as_older(encode_checkpoint(now), 84, kCheckpointVersionWithoutProtection));
+  ASSERT_TRUE(read.ok()) << core::format_all(read.diagnostics());
+  EXPECT_EQ(read->config.protect_new_bodies, 0);
+  EXPECT_EQ(read->config.genes.one_frequency, now.config.genes.one_frequency);
+  EXPECT_EQ(read->population, bodies_born_with_members(now.population));
 }
 
 TEST(Checkpoint, AConsistentlyForgedStateIsStillChecked) {
@@ -178,6 +207,7 @@ TEST(Checkpoint, EveryConfigFieldSurvives) {
   c.max_random_modules = 5;
   c.max_modules = 11;
   c.robust_evaluations = 3;
+  c.protect_new_bodies = 1;
   c.workers = 4;
   c.worker_time_limit = 12.5;
   c.geometry = {0.05, 0.2};

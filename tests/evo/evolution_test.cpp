@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <set>
 
 #include "evo_test_util.h"
@@ -31,6 +32,26 @@ TEST(Evolution, ImprovesAnAnalyticFitness) {
   EXPECT_GT(log.back().mean, log.front().mean + 2.0) << log.front().mean << " -> " << log.back().mean;
   EXPECT_GT(log.back().mean_modules, log.front().mean_modules);
   for (std::size_t i = 1; i < log.size(); ++i) EXPECT_GE(log[i].best, log[i - 1].best);  // the best is kept
+}
+
+TEST(Evolution, ProtectingNewBodiesRanksByBodyAgeAndKeepsTheBest) {
+  FunctionEvaluator eval(analytic_fitness);
+  Config c = small_config(30, 15);
+  c.protect_new_bodies = 1;
+  const Evolution protecting = run_to_end(c, 2, eval);
+  c.protect_new_bodies = 0;
+  const Evolution plain = run_to_end(c, 2, eval);
+  EXPECT_NE(protecting.population(), plain.population());  // the setting is read
+  const auto& log = protecting.log();
+  for (std::size_t i = 1; i < log.size(); ++i) EXPECT_GE(log[i].best, log[i - 1].best);  // the best is kept
+  EXPECT_GT(log.back().best, log.front().best + 2.0);
+  for (const auto& ind : protecting.population()) {
+    EXPECT_LE(ind.body_born, ind.born);
+    EXPECT_GE(ind.body_born, 0);
+  }
+  // bodies older than their members are what the ranking reads
+  EXPECT_TRUE(std::any_of(protecting.population().begin(), protecting.population().end(),
+                          [](const Individual& ind) { return ind.body_born < ind.born; }));
 }
 
 TEST(Evolution, LogRowsCountWhatHappened) {

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "evo/detail/streams.h"
 #include "evo/random_robot.h"
 #include "evo_test_util.h"
@@ -64,6 +66,36 @@ TEST(Offspring, ChildrenAreValidOrReplacedAndCounted) {
   EXPECT_GT(replaced, 5);
   EXPECT_GT(crossed, 40);
   EXPECT_GT(mutated, 40);
+}
+
+TEST(Offspring, ABodyIsAsOldAsItsFirstAppearance) {
+  Config c;
+  c.population = 20;
+  auto pop = population_of(c, 3);
+  for (std::size_t i = 0; i < pop.size(); ++i) pop[i].body_born = static_cast<int>(i % 4);
+  const Ranking ranking = rank_by_fitness(std::vector<double>(pop.size(), 1.0));
+  const auto mother_of = [&](const Child& child) -> const Individual& {
+    return *std::find_if(pop.begin(), pop.end(), [&](const Individual& ind) { return ind.id == child.parents[0]; });
+  };
+  int kept = 0, new_bodies = 0;
+  for (int k = 0; k < 400; ++k) {
+    const Child child = make_child(pop, ranking, c, 3, 5, k);
+    if (child.replaced_invalid) {
+      EXPECT_EQ(child.body_born, 5);
+      continue;
+    }
+    const Individual& mother = mother_of(child);
+    if (robot::same_body(mother.robot, child.robot)) {
+      EXPECT_EQ(child.body_born, mother.body_born);
+      ++kept;
+    } else {
+      EXPECT_EQ(child.body_born, 5);
+      ++new_bodies;
+    }
+  }
+  // the default rates make both common
+  EXPECT_GT(kept, 40);
+  EXPECT_GT(new_bodies, 40);
 }
 
 TEST(Offspring, AChildDependsOnlyOnItsSeedIterationAndIndex) {

@@ -29,6 +29,7 @@ Child make_child(const std::vector<Individual>& population, const Ranking& ranki
   mutate(child.robot, mut, config);
   const bool mutated = !robot::identical(before, child.robot);
   child.op = !crossed ? Operator::mutation : mutated ? Operator::crossover_mutation : Operator::crossover;
+  child.body_born = robot::same_body(mother.robot, child.robot) ? mother.body_born : iteration;
 
   if (!robot::is_valid(child.robot, config.geometry, robot::Limits{config.max_modules})) {
     core::Rng fresh = stream(run_seed, iteration, index, Purpose::invalid_replacement);
@@ -36,6 +37,7 @@ Child make_child(const std::vector<Individual>& population, const Ranking& ranki
     child.parents.clear();
     child.op = Operator::replaced_invalid;
     child.replaced_invalid = true;
+    child.body_born = iteration;
   }
   return child;
 }

@@ -16,6 +16,7 @@ struct Child {
   std::vector<std::uint64_t> parents;  ///< ids: the parent, or mother then father; none if replaced
   Operator op = Operator::mutation;
   bool replaced_invalid = false;       ///< the operators gave an invalid robot
+  int body_born = 0;                   ///< the mother's, if the body is hers (robot::same_body); else `iteration`
 };
 
 /// Child `index` of iteration `iteration` (>= 1), from `population` ranked by `ranking`.
