@@ -10,7 +10,9 @@ namespace adam::evo {
 bool operator==(const Config& a, const Config& b) {
   return a.population == b.population && a.iterations == b.iterations && a.crossover_rate == b.crossover_rate &&
          a.mutation == b.mutation && a.genes == b.genes && a.min_random_modules == b.min_random_modules &&
-         a.max_random_modules == b.max_random_modules && a.max_modules == b.max_modules && a.robust_evaluations == b.robust_evaluations && a.protect_new_bodies == b.protect_new_bodies && a.workers == b.workers &&
+         a.max_random_modules == b.max_random_modules && a.max_modules == b.max_modules &&
+         a.robust_evaluations == b.robust_evaluations && a.protect_new_bodies == b.protect_new_bodies &&
+         a.workers == b.workers &&
          a.worker_time_limit == b.worker_time_limit && a.geometry.edge == b.geometry.edge &&
          a.geometry.cube_mass == b.geometry.cube_mass;
 }
