@@ -30,7 +30,9 @@ Ranking rank_by_fitness(const std::vector<double>& fitness) {
 Ranking rank_by_fitness_and_age(const std::vector<double>& fitness, const std::vector<int>& age) {
   // fitness order, the younger first among equals: everyone who outranks a member comes
   // before it, and those are exactly the earlier members that are no older
-  Ranking out = rank_by_fitness(fitness);
+  Ranking out;
+  out.order.resize(fitness.size());
+  std::iota(out.order.begin(), out.order.end(), 0);
   std::stable_sort(out.order.begin(), out.order.end(), [&](int a, int b) {
     const double fa = sort_key(fitness[static_cast<std::size_t>(a)]);
     const double fb = sort_key(fitness[static_cast<std::size_t>(b)]);
@@ -65,6 +67,7 @@ Ranking rank_by_fitness_and_age(const std::vector<double>& fitness, const std::v
   std::stable_sort(out.order.begin(), out.order.end(), [&](int a, int b) {
     return layer[static_cast<std::size_t>(a)] < layer[static_cast<std::size_t>(b)];
   });
+  out.rank.resize(fitness.size());
   for (std::size_t r = 0; r < out.order.size(); ++r)
     out.rank[static_cast<std::size_t>(out.order[r])] = static_cast<int>(r);
   return out;

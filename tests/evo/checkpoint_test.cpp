@@ -191,6 +191,11 @@ TEST(Checkpoint, AConsistentlyForgedStateIsStillChecked) {
   EXPECT_EQ(decode_checkpoint(encode_checkpoint(s)).diagnostics()[0].message,
             "cannot resume from this checkpoint: it is inconsistent: the population has 3 members, the config says 4");
   s = started(small_config(4, 3), 61, eval, 1).state();
+  s.population[1].body_born = s.population[1].born + 1;
+  EXPECT_EQ(decode_checkpoint(encode_checkpoint(s)).diagnostics()[0].message,
+            "cannot resume from this checkpoint: it is inconsistent: member " + std::to_string(s.population[1].id) +
+                "'s body is younger than it");
+  s = started(small_config(4, 3), 61, eval, 1).state();
   s.config.crossover_rate = 2;
   EXPECT_EQ(decode_checkpoint(encode_checkpoint(s)).diagnostics()[0].message,
             "cannot resume from this checkpoint: its config is invalid: crossover_rate 2 outside [0, 1]");

@@ -201,6 +201,7 @@ std::optional<std::string> inconsistency(const GaState& s) {
   for (const auto& ind : s.population) {
     if (ind.id >= s.next_id) return "member " + std::to_string(ind.id) + " is not born yet";
     if (ind.robot.modules.empty()) return "member " + std::to_string(ind.id) + " has no modules";
+    if (ind.body_born > ind.born) return "member " + std::to_string(ind.id) + "'s body is younger than it";
   }
   return std::nullopt;
 }

@@ -140,7 +140,7 @@ void mutate_numbers(robot::Robot& robot, std::optional<double> before, core::Rng
 
 MutationCounts mutate(robot::Robot& robot, core::Rng& rng, const Config& config) {
   MutationCounts counts;
-  const std::optional<double> frequency = first_frequency(robot);
+  const std::optional<double> frequency = config.genes.one_frequency ? first_frequency(robot) : std::nullopt;
   mutate_structure(robot, rng, config, counts);
   mutate_modules(robot, rng, config, counts);
   mutate_numbers(robot, frequency, rng, config, counts);
