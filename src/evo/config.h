@@ -18,7 +18,7 @@ struct GeneRanges {
   double max_frequency = 2.0;   ///< Hz, in [min_frequency, 10]; equal to min_frequency fixes it
   /// 1: the powered modules of a robot oscillate at one frequency, the robot's (that of its
   /// first powered module), which mutation moves for all of them; 0: each at its own
-  int one_frequency = 0;
+  int one_frequency = 1;
 
   bool operator==(const GeneRanges&) const = default;
 };
@@ -53,10 +53,10 @@ struct Config {
   int max_modules = 20;        ///< modules of any robot; a child above it is invalid; in [1, 200]
   /// episodes per robot, the nominal one and robust_evaluations - 1 under perturbed
   /// conditions (runs::robust_conditions); the fitness is the least distance; in [1, 16]
-  int robust_evaluations = 2;
+  int robust_evaluations = 3;
   /// 1: members are ranked by fitness and body age together (rank_by_fitness_and_age),
   /// so a new body is not outranked by older, better tuned ones; 0: by fitness alone
-  int protect_new_bodies = 0;
+  int protect_new_bodies = 1;
   // how evaluation is spread (process_pool.h); results do not depend on these, except
   // that an evaluation hitting the time limit scores 0
   int workers = 0;                  ///< evaluation processes, in [0, 256]; 0 = one per core

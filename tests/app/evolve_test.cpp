@@ -62,7 +62,7 @@ TEST_F(Evolve, WritesACompleteRunFolder) {
   EXPECT_GT(j["baselines"]["quadruped"]["fitness"].get<double>(), 0);
   EXPECT_FALSE(j["ended"].is_null());
   EXPECT_EQ(j["machine"]["cpus"].get<int>() > 0, true);
-  EXPECT_EQ(j["robust_evaluations"], 2);
+  EXPECT_EQ(j["robust_evaluations"], 3);  // the default
   // the hall of fame verified: one verdict per robot, in the shape the report reads
   ASSERT_EQ(j["hall_of_fame"].size(), 10u);
   for (std::size_t i = 0; i < 10; ++i) {
@@ -142,13 +142,13 @@ TEST_F(Evolve, SavedBestReSimulatesToItsLoggedFitness) {
   // the fitness is the least of robust_evaluations episodes, the nominal one among them
   const auto config = runs::load_config(dir + "/config.toml");
   ASSERT_TRUE(config.ok());
-  ASSERT_EQ(config->evolution.robust_evaluations, 2);
+  ASSERT_EQ(config->evolution.robust_evaluations, 3);
   ASSERT_EQ(run_adam({"simulate", best, "--config", dir + "/config.toml", "--json"}, tmp / "sim.log"), 0);
   const auto sim = nlohmann::json::parse(read_file(tmp / "sim.log"));
   EXPECT_GE(sim["fitness"].get<double>(), logged);
   const auto robot = script::load(text, best, {config->simulation.cube_size, config->simulation.cube_mass});
   ASSERT_TRUE(robot.ok());
-  const double again = runs::sim_evaluator(config->simulation, 2)(robot->robot).fitness;
+  const double again = runs::sim_evaluator(config->simulation, 3)(robot->robot).fitness;
   EXPECT_EQ(std::memcmp(&again, &logged, sizeof(double)), 0) << again << " vs " << logged;
 }
 

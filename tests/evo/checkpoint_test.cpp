@@ -166,7 +166,7 @@ TEST(Checkpoint, BodyAgesTravelAndAVersion5CheckpointRankedByFitnessAlone) {
   FunctionEvaluator eval(analytic_fitness);
   Config c = small_config(20, 8);
   c.protect_new_bodies = 1;
-  const GaState now = started(c, 54, eval, 8).state();
+  const GaState now = started(c, 66, eval, 8).state();
   // some member keeps a body older than itself, or the test would show nothing
   ASSERT_TRUE(std::any_of(now.population.begin(), now.population.end(),
                           [](const Individual& ind) { return ind.body_born < ind.born; }));

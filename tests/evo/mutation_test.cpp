@@ -121,7 +121,8 @@ TEST(Mutation, OneFrequencyMovesForTheWholeRobot) {
 }
 
 TEST(Mutation, OneFrequencyPerModuleWhenAsked) {
-  Config c = quiet();  // genes.one_frequency = 0, the default
+  Config c = quiet();
+  c.genes.one_frequency = 0;
   c.mutation.number_rate = 1;
   core::Rng rng(6);
   int apart = 0;

@@ -52,7 +52,8 @@ TEST(RandomRobot, KindsFacesAndValuesVary) {
 TEST(RandomRobot, OneFrequencyPerRobotOrOnePerModule) {
   Config one;
   one.genes.one_frequency = 1;
-  const Config each;  // a frequency per module, the default
+  Config each;
+  each.genes.one_frequency = 0;  // a frequency per module
   int several = 0;
   std::set<double> robots;
   for (int i = 0; i < 200; ++i) {
