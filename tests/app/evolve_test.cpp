@@ -148,7 +148,7 @@ TEST_F(Evolve, SavedBestReSimulatesToItsLoggedFitness) {
   EXPECT_GE(sim["fitness"].get<double>(), logged);
   const auto robot = script::load(text, best, {config->simulation.cube_size, config->simulation.cube_mass});
   ASSERT_TRUE(robot.ok());
-  const double again = runs::sim_evaluator(config->simulation, 3)(robot->robot).fitness;
+  const double again = runs::sim_evaluator(config->simulation, config->evolution.robust_evaluations)(robot->robot).fitness;
   EXPECT_EQ(std::memcmp(&again, &logged, sizeof(double)), 0) << again << " vs " << logged;
 }
 
