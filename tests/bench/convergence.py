@@ -75,6 +75,8 @@ GROUPS = {
     "earlier": "hall of fame of examples/demo.toml seeds 1 and 2, evolved under the earlier defaults",
     "new_one": "hall of fame of seed 1 evolved under the new defaults, one evaluation per robot",
     "new_robust": "hall of fame of seed 1 evolved under the new defaults, the worst of two evaluations",
+    "defaults": "halls of fame of examples/demo.toml seeds 1-3 and examples/paper.toml seeds 4, 5 and 7, "
+                "evolved at the current defaults (docs/physics.md section 7)",
 }
 
 
