@@ -12,6 +12,7 @@ bool operator==(const Config& a, const Config& b) {
          a.mutation == b.mutation && a.genes == b.genes && a.min_random_modules == b.min_random_modules &&
          a.max_random_modules == b.max_random_modules && a.max_modules == b.max_modules &&
          a.robust_evaluations == b.robust_evaluations && a.protect_new_bodies == b.protect_new_bodies &&
+         a.verify_top == b.verify_top &&
          a.workers == b.workers &&
          a.worker_time_limit == b.worker_time_limit && a.geometry.edge == b.geometry.edge &&
          a.geometry.cube_mass == b.geometry.cube_mass;
@@ -70,6 +71,8 @@ const std::vector<ConfigField>& config_fields() {
        0, 1, true, false, nullptr, nullptr, ADAM_WHOLE(protect_new_bodies)},
       {"robust_evaluations", "", "episodes per robot: the nominal one and the rest under a perturbed heading and friction, the first of them under ODE's exact solver (for robots of at most 12 bodies), the others under another solver seed; the fitness is the least distance",
        1, 16, true, false, nullptr, nullptr, ADAM_WHOLE(robust_evaluations)},
+      {"verify_top", "", "a child that would rank among this many best members also runs adam verify's conditions, and its fitness is the least distance of all its episodes; 0: none does",
+       0, 10000, true, false, nullptr, nullptr, ADAM_WHOLE(verify_top)},
       {"workers", "", "evaluation processes; 0 = one per core (results do not depend on it)", 0, 256, true, false,
        nullptr, nullptr, ADAM_WHOLE(workers)},
       {"worker_time_limit", "s", "an evaluation taking longer scores 0", 0, 86400, false, true, nullptr, nullptr,

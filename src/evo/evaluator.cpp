@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <exception>
+#include <stdexcept>
 
 #include "core/numbers.h"
 
@@ -26,11 +27,24 @@ Evaluation sanitized(Evaluation e) {
   return e;
 }
 
-std::vector<Evaluation> FunctionEvaluator::evaluate(const std::vector<robot::Robot>& robots) {
+std::vector<Evaluation> Evaluator::evaluate_reference(const std::vector<robot::Robot>&) {
+  throw std::logic_error("this evaluator has no reference conditions");
+}
+
+namespace {
+std::vector<Evaluation> each(const EvaluateOne& fn, const std::vector<robot::Robot>& robots) {
   std::vector<Evaluation> out;
   out.reserve(robots.size());
-  for (const auto& r : robots) out.push_back(evaluate_guarded(m_fn, r));
+  for (const auto& r : robots) out.push_back(evaluate_guarded(fn, r));
   return out;
+}
+}  // namespace
+
+std::vector<Evaluation> FunctionEvaluator::evaluate(const std::vector<robot::Robot>& robots) { return each(m_fn, robots); }
+
+std::vector<Evaluation> FunctionEvaluator::evaluate_reference(const std::vector<robot::Robot>& robots) {
+  if (!m_reference) return Evaluator::evaluate_reference(robots);
+  return each(m_reference, robots);
 }
 
 }  // namespace adam::evo

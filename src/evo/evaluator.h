@@ -26,6 +26,9 @@ class Evaluator {
   virtual ~Evaluator() = default;
   /// One evaluation per robot, in the same order.
   virtual std::vector<Evaluation> evaluate(const std::vector<robot::Robot>& robots) = 0;
+  /// The same under the reference conditions of `adam verify` (Config::verify_top), one
+  /// per robot; this default, for evaluators that have none, throws std::logic_error.
+  virtual std::vector<Evaluation> evaluate_reference(const std::vector<robot::Robot>& robots);
 };
 
 /// Calls `fn` and turns an exception into a failed evaluation.
@@ -35,14 +38,18 @@ Evaluation evaluate_guarded(const EvaluateOne& fn, const robot::Robot& robot);
 /// and so does a fitness that is not finite (with that as the reason).
 Evaluation sanitized(Evaluation evaluation);
 
-/// Evaluates the batch one robot after the other in this process.
+/// Evaluates the batch one robot after the other in this process: by `fn`, and under the
+/// reference conditions by `reference` (without it, as the base class does).
 class FunctionEvaluator final : public Evaluator {
  public:
-  explicit FunctionEvaluator(EvaluateOne fn) : m_fn(std::move(fn)) {}
+  explicit FunctionEvaluator(EvaluateOne fn, EvaluateOne reference = {})
+      : m_fn(std::move(fn)), m_reference(std::move(reference)) {}
   std::vector<Evaluation> evaluate(const std::vector<robot::Robot>& robots) override;
+  std::vector<Evaluation> evaluate_reference(const std::vector<robot::Robot>& robots) override;
 
  private:
   EvaluateOne m_fn;
+  EvaluateOne m_reference;
 };
 
 }  // namespace adam::evo

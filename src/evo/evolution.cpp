@@ -1,5 +1,8 @@
 #include "evo/evolution.h"
 
+#include <algorithm>
+#include <functional>
+#include <limits>
 #include <set>
 #include <stdexcept>
 
@@ -24,6 +27,38 @@ std::vector<Evaluation> evaluate_batch(Evaluator& evaluator, const std::vector<r
     throw std::logic_error("the evaluator returned " + std::to_string(out.size()) + " results for " +
                            std::to_string(robots.size()) + " robots");
   for (auto& e : out) e = sanitized(std::move(e));
+  return out;
+}
+
+// The children `which` (indices into the batch) also run the reference conditions; each
+// keeps the least of its two fitnesses, and a failure under them fails it.
+void verify(Evaluator& evaluator, const std::vector<robot::Robot>& robots, const std::vector<std::size_t>& which,
+            std::vector<Evaluation>& results) {
+  if (which.empty()) return;
+  std::vector<robot::Robot> chosen;
+  chosen.reserve(which.size());
+  for (const std::size_t i : which) chosen.push_back(robots[i]);
+  const std::vector<Evaluation> reference = evaluator.evaluate_reference(chosen);
+  if (reference.size() != chosen.size())
+    throw std::logic_error("the evaluator returned " + std::to_string(reference.size()) + " reference results for " +
+                           std::to_string(chosen.size()) + " robots");
+  for (std::size_t k = 0; k < which.size(); ++k) {
+    Evaluation& own = results[which[k]];
+    const Evaluation e = sanitized(reference[k]);
+    if (!e.failure.empty()) own = e;
+    else own.fitness = std::min(own.fitness, e.fitness);
+  }
+}
+
+// which of the batch to verify: those that went somewhere and beat `threshold`, the best
+// `most` of them (the earlier child first among equals)
+std::vector<std::size_t> to_verify(const std::vector<Evaluation>& results, double threshold, std::size_t most) {
+  std::vector<std::size_t> out;
+  for (std::size_t i = 0; i < results.size(); ++i)
+    if (results[i].failure.empty() && results[i].fitness > 0 && results[i].fitness > threshold) out.push_back(i);
+  std::stable_sort(out.begin(), out.end(), [&](std::size_t a, std::size_t b) { return results[a].fitness > results[b].fitness; });
+  if (out.size() > most) out.resize(most);
+  std::sort(out.begin(), out.end());
   return out;
 }
 
@@ -82,7 +117,9 @@ const LogRow& Evolution::initialize(Evaluator& evaluator) {
     core::Rng rng = stream(m_state.seed, 0, i, Purpose::initial_robot);
     robots.push_back(random_robot(rng, c));
   }
-  const std::vector<Evaluation> results = evaluate_batch(evaluator, robots);
+  std::vector<Evaluation> results = evaluate_batch(evaluator, robots);
+  if (c.verify_top > 0)
+    verify(evaluator, robots, to_verify(results, -std::numeric_limits<double>::infinity(), c.verify_top), results);
 
   LogRow counts;
   for (std::size_t i = 0; i < robots.size(); ++i) {
@@ -124,8 +161,16 @@ const LogRow& Evolution::step(Evaluator& evaluator) {
     robots.push_back(children.back().robot);
   }
 
-  // 2. one batch; nothing has changed yet if it throws
-  const std::vector<Evaluation> results = evaluate_batch(evaluator, robots);
+  // 2. one batch; nothing has changed yet if it throws. A child that would rank among
+  //    the verify_top best members as they are now also runs the reference conditions
+  std::vector<Evaluation> results = evaluate_batch(evaluator, robots);
+  if (c.verify_top > 0) {
+    std::vector<double> f = fitness_of(m_state.population);
+    std::sort(f.begin(), f.end(), std::greater<>());
+    const auto top = static_cast<std::size_t>(c.verify_top);
+    const double threshold = top <= f.size() ? f[top - 1] : -std::numeric_limits<double>::infinity();
+    verify(evaluator, robots, to_verify(results, threshold, results.size()), results);
+  }
 
   // 3. insert in child order, each replacing a member drawn by rank from the population
   //    as the previous insertions left it

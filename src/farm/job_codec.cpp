@@ -5,9 +5,10 @@
 
 namespace adam::farm {
 
-std::string encode_job(std::uint32_t index, const robot::Robot& robot) {
+std::string encode_job(std::uint32_t index, const robot::Robot& robot, bool reference) {
   core::ByteWriter out;
   out.u32(index);
+  out.u8(reference ? 1 : 0);
   robot::write_robot(out, robot);
   return out.bytes();
 }
@@ -24,6 +25,9 @@ std::optional<Job> decode_job(std::string_view bytes) {
   core::ByteReader in(bytes);
   Job job;
   job.index = in.u32();
+  const std::uint8_t reference = in.u8();
+  if (reference > 1) return std::nullopt;
+  job.reference = reference == 1;
   job.robot = robot::read_robot(in);
   if (!in.ok() || !in.at_end()) return std::nullopt;
   return job;

@@ -61,12 +61,18 @@ MpiEvaluator::~MpiEvaluator() {
   for (int r = 1; r < m_size; ++r) send("", r, kStopTag);
 }
 
-std::vector<evo::Evaluation> MpiEvaluator::evaluate(const std::vector<robot::Robot>& robots) {
+std::vector<evo::Evaluation> MpiEvaluator::evaluate(const std::vector<robot::Robot>& robots) { return run(robots, false); }
+
+std::vector<evo::Evaluation> MpiEvaluator::evaluate_reference(const std::vector<robot::Robot>& robots) {
+  return run(robots, true);
+}
+
+std::vector<evo::Evaluation> MpiEvaluator::run(const std::vector<robot::Robot>& robots, bool reference) {
   std::vector<evo::Evaluation> out(robots.size());
   // one robot at a time to each idle rank, the next as soon as it answers
   std::size_t next = 0, pending = 0;
   const auto hand_out = [&](int rank) {
-    send(encode_job(static_cast<std::uint32_t>(next), robots[next]), rank, kJobTag);
+    send(encode_job(static_cast<std::uint32_t>(next), robots[next], reference), rank, kJobTag);
     ++next;
     ++pending;
   };
@@ -102,7 +108,7 @@ void arm_watchdog(double seconds) {
 }
 }  // namespace
 
-void serve_mpi_rank(const evo::EvaluateOne& fn, double time_limit) {
+void serve_mpi_rank(const evo::EvaluateOne& fn, const evo::EvaluateOne& reference, double time_limit) {
   std::signal(SIGALRM, on_evaluation_timeout);
   for (;;) {
     int source = 0, tag = 0;
@@ -111,7 +117,9 @@ void serve_mpi_rank(const evo::EvaluateOne& fn, double time_limit) {
     const auto job = decode_job(bytes);
     if (!job) throw std::runtime_error("malformed job from MPI rank 0");
     arm_watchdog(time_limit);
-    const evo::Evaluation e = evo::evaluate_guarded(fn, job->robot);
+    const evo::Evaluation e = job->reference && !reference
+                                  ? evo::Evaluation{0.0, "this rank has no reference conditions"}
+                                  : evo::evaluate_guarded(job->reference ? reference : fn, job->robot);
     arm_watchdog(0.0);
     send(encode_result(job->index, e), 0, kResultTag);
   }

@@ -44,16 +44,20 @@ class MpiEvaluator final : public evo::Evaluator {
   MpiEvaluator(const MpiEvaluator&) = delete;
   MpiEvaluator& operator=(const MpiEvaluator&) = delete;
   std::vector<evo::Evaluation> evaluate(const std::vector<robot::Robot>& robots) override;
+  std::vector<evo::Evaluation> evaluate_reference(const std::vector<robot::Robot>& robots) override;
   int workers() const { return m_size - 1; }
 
  private:
+  std::vector<evo::Evaluation> run(const std::vector<robot::Robot>& robots, bool reference);
+
   int m_size;
 };
 
-/// A worker rank's side: evaluates robots from rank 0 until told to stop. An evaluation
+/// A worker rank's side: evaluates robots from rank 0 (by `fn`, or by `reference` when the
+/// job asks for the reference conditions) until told to stop. An evaluation
 /// that takes longer than `time_limit` s ends this rank with a message (MPI cannot carry
 /// on without it), which stops the job as a dead rank does, its checkpoint intact.
-void serve_mpi_rank(const evo::EvaluateOne& fn, double time_limit);
+void serve_mpi_rank(const evo::EvaluateOne& fn, const evo::EvaluateOne& reference, double time_limit);
 
 /// Rank 0's `text` on every rank (others pass anything), e.g. the settings of a run.
 std::string broadcast_from_root(const std::string& text);

@@ -24,7 +24,7 @@ struct MpiPlugin {
   /// An MpiEvaluator for rank 0 of `size` ranks (size >= 2).
   std::unique_ptr<evo::Evaluator> (*make_evaluator)(int size) = nullptr;
   /// serve_mpi_rank: a worker rank's loop.
-  void (*serve_rank)(const evo::EvaluateOne& fn, double time_limit) = nullptr;
+  void (*serve_rank)(const evo::EvaluateOne& fn, const evo::EvaluateOne& reference, double time_limit) = nullptr;
   /// broadcast_from_root: rank 0's text on every rank.
   std::string (*broadcast_from_root)(const std::string& text) = nullptr;
 };

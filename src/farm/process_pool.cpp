@@ -14,10 +14,11 @@ namespace {
 
 // the worker's side of one job: a robot in, its evaluation out; a job that cannot be read
 // ends the worker, which the caller reports
-std::string serve_robot(const evo::EvaluateOne& fn, std::string_view bytes) {
+std::string serve_robot(const evo::EvaluateOne& fn, const evo::EvaluateOne& reference, std::string_view bytes) {
   const auto job = decode_job(bytes);
   if (!job) ::_exit(3);
-  return encode_result(job->index, evo::evaluate_guarded(fn, job->robot));
+  if (job->reference && !reference) return encode_result(job->index, {0.0, "this pool has no reference conditions"});
+  return encode_result(job->index, evo::evaluate_guarded(job->reference ? reference : fn, job->robot));
 }
 
 }  // namespace
@@ -26,13 +27,22 @@ PoolOptions pool_options(const evo::Config& config) {
   return {config.workers == 0 ? core::processor_count() : config.workers, config.worker_time_limit};
 }
 
-ProcessPool::ProcessPool(evo::EvaluateOne fn, PoolOptions options)
-    : m_pool([fn = std::move(fn)](std::string_view job) { return serve_robot(fn, job); }, options) {}
+ProcessPool::ProcessPool(evo::EvaluateOne fn, PoolOptions options, evo::EvaluateOne reference)
+    : m_pool([fn = std::move(fn), reference = std::move(reference)](std::string_view job) {
+        return serve_robot(fn, reference, job);
+      }, options) {}
 
-std::vector<evo::Evaluation> ProcessPool::evaluate(const std::vector<robot::Robot>& robots) {
+std::vector<evo::Evaluation> ProcessPool::evaluate(const std::vector<robot::Robot>& robots) { return run(robots, false); }
+
+std::vector<evo::Evaluation> ProcessPool::evaluate_reference(const std::vector<robot::Robot>& robots) {
+  return run(robots, true);
+}
+
+std::vector<evo::Evaluation> ProcessPool::run(const std::vector<robot::Robot>& robots, bool reference) {
   std::vector<std::string> jobs;
   jobs.reserve(robots.size());
-  for (std::size_t i = 0; i < robots.size(); ++i) jobs.push_back(encode_job(static_cast<std::uint32_t>(i), robots[i]));
+  for (std::size_t i = 0; i < robots.size(); ++i)
+    jobs.push_back(encode_job(static_cast<std::uint32_t>(i), robots[i], reference));
   const std::vector<Reply> replies = m_pool.run(jobs);
   std::vector<evo::Evaluation> out(robots.size());
   for (std::size_t i = 0; i < robots.size(); ++i) {

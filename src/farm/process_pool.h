@@ -24,10 +24,12 @@ PoolOptions pool_options(const evo::Config& config);
 
 class ProcessPool final : public evo::Evaluator {
  public:
-  /// Starts the workers; throws as WorkerPool does.
-  ProcessPool(evo::EvaluateOne fn, PoolOptions options);
+  /// Starts the workers, which score robots by `fn` and under the reference conditions
+  /// by `reference` (without it such a job fails); throws as WorkerPool does.
+  ProcessPool(evo::EvaluateOne fn, PoolOptions options, evo::EvaluateOne reference = {});
 
   std::vector<evo::Evaluation> evaluate(const std::vector<robot::Robot>& robots) override;
+  std::vector<evo::Evaluation> evaluate_reference(const std::vector<robot::Robot>& robots) override;
 
   int workers() const { return m_pool.workers(); }
   /// Workers lost to crashes and time-outs so far (each is replaced when next needed).
@@ -36,6 +38,8 @@ class ProcessPool final : public evo::Evaluator {
   std::vector<int> worker_pids() const { return m_pool.worker_pids(); }
 
  private:
+  std::vector<evo::Evaluation> run(const std::vector<robot::Robot>& robots, bool reference);
+
   WorkerPool m_pool;
 };
 

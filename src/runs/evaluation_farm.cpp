@@ -78,7 +78,8 @@ int EvaluationFarm::serve(std::ostream& err) {
       err << core::format_all(config.diagnostics());
       return 1;
     }
-    m_mpi->plugin().serve_rank(scoring(*config), config->evolution.worker_time_limit);
+    m_mpi->plugin().serve_rank(scoring(*config), reference_evaluator(config->simulation),
+                               config->evolution.worker_time_limit);
   }
 }
 
@@ -99,7 +100,7 @@ int EvaluationFarm::run(const RunConfig& config, const EvaluationWork& work) {
   }
   evo::Config pool_config = config.evolution;
   if (m_workers) pool_config.workers = *m_workers;
-  farm::ProcessPool pool(scoring(config), farm::pool_options(pool_config));
+  farm::ProcessPool pool(scoring(config), farm::pool_options(pool_config), reference_evaluator(config.simulation));
   return work(pool, pool.workers());
 }
 

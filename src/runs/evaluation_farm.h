@@ -29,7 +29,8 @@ class MpiSession;
 
 /// How robots are scored: the function for the simulation settings and
 /// evolution.robust_evaluations. Empty means runs::sim_evaluator; a caller may wrap it,
-/// e.g. to inject faults in tests.
+/// e.g. to inject faults in tests. The reference conditions (evolution.verify_top) are
+/// always runs::reference_evaluator.
 using EvaluatorFactory = std::function<evo::EvaluateOne(const sim::Settings&, int robust_evaluations)>;
 
 /// What runs once an evaluator is ready: given it and its number of workers, it returns

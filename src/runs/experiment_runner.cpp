@@ -16,42 +16,49 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// a run's next batch, read by a dry step: evo's runs change nothing when their evaluator
-// throws (evolution.h), so this one keeps the robots it is given and throws
-class BatchReader final : public evo::Evaluator {
+// A run's step, answered from batches evaluated beforehand in the order the step asks for
+// them. The first batch it has no answer for it keeps and throws Pending: evo's runs
+// change nothing when their evaluator throws (evolution.h), so the step can be tried
+// again once that batch is evaluated, until it goes through (a step asks for its
+// children, then, with verify_top, for the reference episodes of some of them).
+class Replay final : public evo::Evaluator {
  public:
-  struct Taken {};
-  std::vector<evo::Evaluation> evaluate(const std::vector<robot::Robot>& robots) override {
-    m_robots = robots;
-    throw Taken{};
+  struct Pending {};
+  std::vector<evo::Evaluation> evaluate(const std::vector<robot::Robot>& robots) override { return answer(robots, false); }
+  std::vector<evo::Evaluation> evaluate_reference(const std::vector<robot::Robot>& robots) override {
+    return answer(robots, true);
   }
-  std::vector<robot::Robot> take(evo::Evolution& run) {
-    try {
-      if (!run.initialized()) run.initialize(*this);
-      else run.step(*this);
-    } catch (const Taken&) {
-      return std::move(m_robots);
+  /// The batch the last try stopped at, and whether it asked for the reference episodes.
+  const std::vector<robot::Robot>& pending() const { return m_pending; }
+  bool pending_reference() const { return m_pending_reference; }
+  /// Its results; the next try gets past it.
+  void answer_pending(std::vector<evo::Evaluation> results) {
+    m_answers.push_back({std::move(m_pending), m_pending_reference, std::move(results)});
+    m_pending.clear();
+  }
+  void rewind() { m_next = 0; }
+
+ private:
+  struct Answered {
+    std::vector<robot::Robot> robots;
+    bool reference = false;
+    std::vector<evo::Evaluation> results;
+  };
+  std::vector<evo::Evaluation> answer(const std::vector<robot::Robot>& robots, bool reference) {
+    if (m_next < m_answers.size()) {
+      const Answered& a = m_answers[m_next++];
+      if (a.reference != reference || a.robots != robots)
+        throw std::logic_error("a run asked for another batch than its earlier try did");
+      return a.results;
     }
-    throw std::logic_error("a run stepped without evaluating a batch");
+    m_pending = robots;
+    m_pending_reference = reference;
+    throw Pending{};
   }
-
- private:
-  std::vector<robot::Robot> m_robots;
-};
-
-// the results of a batch evaluated beforehand, handed to the step that asks for it
-class EvaluatedBatch final : public evo::Evaluator {
- public:
-  EvaluatedBatch(const std::vector<robot::Robot>& robots, std::vector<evo::Evaluation> results)
-      : m_robots(robots), m_results(std::move(results)) {}
-  std::vector<evo::Evaluation> evaluate(const std::vector<robot::Robot>& robots) override {
-    if (robots != m_robots) throw std::logic_error("a run asked for another batch than its dry step read");
-    return m_results;
-  }
-
- private:
-  const std::vector<robot::Robot>& m_robots;
-  std::vector<evo::Evaluation> m_results;
+  std::vector<Answered> m_answers;
+  std::size_t m_next = 0;
+  std::vector<robot::Robot> m_pending;
+  bool m_pending_reference = false;
 };
 
 std::string baseline_text(const std::vector<BaselineResult>& baselines) {
@@ -187,21 +194,38 @@ core::Result<ExperimentRunner::End> ExperimentRunner::run_group(const std::vecto
   if (auto f = fill(group, next, going, evaluator, workers, listener); !f) return f.diagnostics();
   if (core::interrupted()) return End::interrupted;
   while (!going.empty()) {
-    // 1. one round: every run's next batch, evaluated as one
-    std::vector<std::vector<robot::Robot>> batches;
-    std::vector<robot::Robot> all;
-    for (auto& g : going) {
-      batches.push_back(BatchReader().take(g.session.evolution()));
-      all.insert(all.end(), batches.back().begin(), batches.back().end());
-    }
-    const std::vector<evo::Evaluation> results = evaluator.evaluate(all);
-    m_session_evaluations += static_cast<std::int64_t>(all.size());
-    auto from = results.begin();
-    for (std::size_t k = 0; k < going.size(); ++k) {
-      const auto to = from + static_cast<std::ptrdiff_t>(batches[k].size());
-      EvaluatedBatch batch(batches[k], {from, to});
-      from = to;
-      if (auto saved = going[k].session.step(batch); !saved) return saved.diagnostics();
+    // 1. one round: every run's next step. Each try of a step stops at a batch not yet
+    //    evaluated; the batches of all the runs, of one kind, are evaluated as one
+    std::vector<Replay> replays(going.size());
+    std::vector<std::size_t> trying(going.size());
+    for (std::size_t k = 0; k < going.size(); ++k) trying[k] = k;
+    while (!trying.empty()) {
+      std::vector<std::size_t> asking;
+      for (const std::size_t k : trying) {
+        replays[k].rewind();
+        try {
+          if (auto saved = going[k].session.step(replays[k]); !saved) return saved.diagnostics();
+        } catch (const Replay::Pending&) {
+          asking.push_back(k);
+        }
+      }
+      for (const bool reference : {false, true}) {
+        std::vector<robot::Robot> all;
+        for (const std::size_t k : asking)
+          if (replays[k].pending_reference() == reference)
+            all.insert(all.end(), replays[k].pending().begin(), replays[k].pending().end());
+        if (all.empty()) continue;
+        const std::vector<evo::Evaluation> results = reference ? evaluator.evaluate_reference(all) : evaluator.evaluate(all);
+        if (!reference) m_session_evaluations += static_cast<std::int64_t>(all.size());
+        auto from = results.begin();
+        for (const std::size_t k : asking) {
+          if (replays[k].pending_reference() != reference) continue;
+          const auto to = from + static_cast<std::ptrdiff_t>(replays[k].pending().size());
+          replays[k].answer_pending({from, to});
+          from = to;
+        }
+      }
+      trying = std::move(asking);
     }
     // 2. the runs that ended make room for the next ones
     for (auto g = going.begin(); g != going.end();) {

@@ -82,7 +82,15 @@ core::Result<std::vector<BaselineResult>> measure_baselines(const RunConfig& con
   if (!baselines) return baselines.diagnostics();
   std::vector<robot::Robot> robots;
   for (const auto& b : *baselines) robots.push_back(b.robot);
-  const auto results = evaluator.evaluate(robots);
+  auto results = evaluator.evaluate(robots);
+  // scored as a child that would rank among the best is, so that the two compare
+  if (config.evolution.verify_top > 0) {
+    const auto reference = evaluator.evaluate_reference(robots);
+    for (std::size_t i = 0; i < results.size(); ++i) {
+      if (!reference[i].failure.empty()) results[i] = reference[i];
+      else if (results[i].failure.empty()) results[i].fitness = std::min(results[i].fitness, reference[i].fitness);
+    }
+  }
   std::vector<BaselineResult> out;
   for (std::size_t i = 0; i < results.size(); ++i) out.push_back({(*baselines)[i].name, results[i].fitness, results[i].failure});
   return out;

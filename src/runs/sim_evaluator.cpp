@@ -28,23 +28,35 @@ std::vector<sim::Condition> robust_conditions(const robot::Robot& robot, int eva
   return out;
 }
 
+namespace {
+// the least distance over `conditions`, or the first failure, named by its condition
+evo::Evaluation least(const robot::Robot& robot, const sim::Settings& settings,
+                      const std::vector<sim::Condition>& conditions) {
+  evo::Evaluation worst;
+  bool first = true;
+  for (const sim::Condition& c : conditions) {
+    const sim::EpisodeResult r = sim::simulate(robot, settings, c);
+    // a failed episode fails the robot: nothing is less than it
+    if (!r.reason.empty()) {
+      const std::string name = sim::condition_name(c);
+      const std::string where = name == "nominal" ? r.reason : r.reason + " (under " + name + ")";
+      return evo::Evaluation{0.0, where};
+    }
+    if (first || r.fitness < worst.fitness) worst = evo::Evaluation{r.fitness, ""};
+    first = false;
+  }
+  return worst;
+}
+}  // namespace
+
 evo::EvaluateOne sim_evaluator(const sim::Settings& settings, int robust_evaluations) {
   return [settings, robust_evaluations](const robot::Robot& robot) {
-    evo::Evaluation worst;
-    bool first = true;
-    for (const sim::Condition& c : robust_conditions(robot, robust_evaluations)) {
-      const sim::EpisodeResult r = sim::simulate(robot, settings, c);
-      // a failed episode fails the robot: nothing is less than it
-      if (!r.reason.empty()) {
-        const std::string name = sim::condition_name(c);
-        const std::string where = name == "nominal" ? r.reason : r.reason + " (under " + name + ")";
-        return evo::Evaluation{0.0, where};
-      }
-      if (first || r.fitness < worst.fitness) worst = evo::Evaluation{r.fitness, ""};
-      first = false;
-    }
-    return worst;
+    return least(robot, settings, robust_conditions(robot, robust_evaluations));
   };
+}
+
+evo::EvaluateOne reference_evaluator(const sim::Settings& settings) {
+  return [settings](const robot::Robot& robot) { return least(robot, settings, sim::reference_conditions(robot)); };
 }
 
 }  // namespace adam::runs

@@ -19,11 +19,14 @@ namespace fs = std::filesystem;
 using namespace adam::testing;
 
 // small runs: with 3 workers two of them go side by side (4 robots each); the second
-// variant's other friction makes it a second set of settings, run after the first
+// variant's other friction makes it a second set of settings, run after the first. The
+// children that would rank among the two best also run the reference conditions, a
+// second batch that the runs going side by side ask for at different times
 const char* const kBase = R"(seed = 5
 [evolution]
 population = 4
 iterations = 3
+verify_top = 2
 workers = 2
 [simulation]
 seconds = 1.0

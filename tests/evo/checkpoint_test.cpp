@@ -139,8 +139,8 @@ TEST(Checkpoint, TheContextTravelsAndAVersion2CheckpointStillReads) {
   GaState old = back->state();
   old.context.clear();
   // without the empty context (4 bytes), robust_evaluations (4), one_frequency (4),
-  // protect_new_bodies (4) and the four members' body_born (4 each)
-  const auto read = decode_checkpoint(as_older(encode_checkpoint(old), 32, kCheckpointVersionWithoutContext));
+  // protect_new_bodies (4), the four members' body_born (4 each) and verify_top (4)
+  const auto read = decode_checkpoint(as_older(encode_checkpoint(old), 36, kCheckpointVersionWithoutContext));
   ASSERT_TRUE(read.ok()) << core::format_all(read.diagnostics());
   EXPECT_TRUE(read->context.empty());
   EXPECT_EQ(read->config.robust_evaluations, 1);  // what a run of that version evaluated with
@@ -155,7 +155,7 @@ TEST(Checkpoint, AVersion4CheckpointDrewAFrequencyPerModule) {
   c.robust_evaluations = 3;
   c.genes.one_frequency = 1;
   const GaState now = started(c, 53, eval, 1).state();
-  const auto read = decode_checkpoint(as_older(encode_checkpoint(now), 24, kCheckpointVersionWithoutOneFrequency));
+  const auto read = decode_checkpoint(as_older(encode_checkpoint(now), 28, kCheckpointVersionWithoutOneFrequency));
   ASSERT_TRUE(read.ok()) << core::format_all(read.diagnostics());
   EXPECT_EQ(read->config.genes.one_frequency, 0);
   EXPECT_EQ(read->config.robust_evaluations, 3);
@@ -175,12 +175,29 @@ TEST(Checkpoint, BodyAgesTravelAndAVersion5CheckpointRankedByFitnessAlone) {
   EXPECT_EQ(back->population, now.population);
   EXPECT_EQ(back->config.protect_new_bodies, 1);
 
-  // without protect_new_bodies (4 bytes) and the 20 body_born (4 each)
-  const auto read = decode_checkpoint(as_older(encode_checkpoint(now), 84, kCheckpointVersionWithoutProtection));
+  // without protect_new_bodies (4 bytes), the 20 body_born (4 each) and verify_top (4)
+  const auto read = decode_checkpoint(as_older(encode_checkpoint(now), 88, kCheckpointVersionWithoutProtection));
   ASSERT_TRUE(read.ok()) << core::format_all(read.diagnostics());
   EXPECT_EQ(read->config.protect_new_bodies, 0);
   EXPECT_EQ(read->config.genes.one_frequency, now.config.genes.one_frequency);
   EXPECT_EQ(read->population, bodies_born_with_members(now.population));
+}
+
+TEST(Checkpoint, VerifyTopTravelsAndAVersion6CheckpointVerifiedNoChild) {
+  FunctionEvaluator eval(analytic_fitness, analytic_fitness);
+  Config c = small_config(6, 3);
+  c.verify_top = 2;
+  const GaState now = started(c, 67, eval, 2).state();
+  const auto back = decode_checkpoint(encode_checkpoint(now));
+  ASSERT_TRUE(back.ok()) << core::format_all(back.diagnostics());
+  EXPECT_EQ(back->config.verify_top, 2);
+  EXPECT_TRUE(*back == now);
+  // without verify_top (4 bytes)
+  const auto read = decode_checkpoint(as_older(encode_checkpoint(now), 4, kCheckpointVersionWithoutVerifyTop));
+  ASSERT_TRUE(read.ok()) << core::format_all(read.diagnostics());
+  EXPECT_EQ(read->config.verify_top, 0);
+  EXPECT_EQ(read->config.protect_new_bodies, now.config.protect_new_bodies);
+  EXPECT_EQ(read->population, now.population);
 }
 
 TEST(Checkpoint, AConsistentlyForgedStateIsStillChecked) {

@@ -214,6 +214,110 @@ TEST(Evolution, FailuresScoreZeroAndAThrowingEvaluatorChangesNothing) {
   EXPECT_EQ(run->checkpoint(), before);
 }
 
+// the analytic fitness, and under the reference conditions a share of it that depends on
+// the robot (a robot that is fragile there goes less far); it keeps every batch it is given
+class Recording final : public Evaluator {
+ public:
+  static Evaluation reference_of(const robot::Robot& r) {
+    Evaluation e = analytic_fitness(r);
+    if (r.modules.size() % 3 == 0) e.fitness *= 0.25;
+    if (r.modules.size() == 7) e = {0.0, "blew up (under dt/4)"};
+    return e;
+  }
+  std::vector<Evaluation> evaluate(const std::vector<robot::Robot>& robots) override {
+    own.push_back(robots);
+    std::vector<Evaluation> out;
+    for (const auto& r : robots) out.push_back(analytic_fitness(r));
+    return out;
+  }
+  std::vector<Evaluation> evaluate_reference(const std::vector<robot::Robot>& robots) override {
+    reference.push_back(robots);
+    std::vector<Evaluation> out;
+    for (const auto& r : robots) out.push_back(reference_of(r));
+    return out;
+  }
+  std::vector<std::vector<robot::Robot>> own, reference;
+};
+
+TEST(Evolution, ChildrenThatWouldRankAmongTheBestAlsoRunTheReferenceConditions) {
+  Config c = small_config(12, 6);
+  c.verify_top = 3;
+  c.max_random_modules = 9;
+  Recording eval;
+  auto run = Evolution::create(c, 7);
+  ASSERT_TRUE(run.ok());
+  const auto own_of = [](const robot::Robot& r) { return analytic_fitness(r).fitness; };
+
+  // the first population: its three best, in their order in the batch
+  run->initialize(eval);
+  ASSERT_EQ(eval.own.size(), 1u);
+  ASSERT_EQ(eval.reference.size(), 1u);
+  std::vector<std::size_t> order(eval.own[0].size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return own_of(eval.own[0][a]) > own_of(eval.own[0][b]); });
+  order.resize(3);
+  std::sort(order.begin(), order.end());
+  std::vector<robot::Robot> best3;
+  for (const std::size_t i : order) best3.push_back(eval.own[0][i]);
+  EXPECT_EQ(eval.reference[0], best3);
+
+  int lowered = 0, failed = 0;
+  for (int it = 1; it <= c.iterations; ++it) {
+    std::vector<double> f;
+    for (const auto& ind : run->population()) f.push_back(ind.fitness);
+    std::sort(f.begin(), f.end(), std::greater<>());
+    const double threshold = f[2];
+    const std::uint64_t first_id = run->state().next_id;
+    const std::size_t reference_batches = eval.reference.size();
+    run->step(eval);
+    // exactly the children that beat the third best member as it was, in child order
+    const auto& children = eval.own.back();
+    std::vector<robot::Robot> expected;
+    for (const auto& r : children)
+      if (own_of(r) > threshold && own_of(r) > 0) expected.push_back(r);
+    ASSERT_EQ(eval.reference.size(), reference_batches + (expected.empty() ? 0 : 1)) << "iteration " << it;
+    if (!expected.empty()) {
+      EXPECT_EQ(eval.reference.back(), expected) << "iteration " << it;
+    }
+    // each of those keeps the least of its own and its reference distance, or the failure
+    for (std::size_t k = 0; k < children.size(); ++k) {
+      const robot::Robot& r = children[k];
+      const bool verified = own_of(r) > threshold && own_of(r) > 0;
+      const Evaluation ref = Recording::reference_of(r);
+      const double want = !verified ? own_of(r) : ref.failure.empty() ? std::min(own_of(r), ref.fitness) : 0.0;
+      if (verified && !ref.failure.empty()) ++failed;
+      if (verified && ref.failure.empty() && ref.fitness < own_of(r)) ++lowered;
+      for (const auto& ind : run->population()) {  // unless a later child replaced it
+        if (ind.id == first_id + k) {
+          EXPECT_EQ(ind.fitness, want) << "iteration " << it << ", child " << k;
+        }
+      }
+    }
+  }
+  EXPECT_GT(lowered, 0);  // or the test would show nothing
+  EXPECT_GT(failed, 0);
+  for (const auto& x : run->failures()) EXPECT_EQ(x.reason, "blew up (under dt/4)");
+  EXPECT_EQ(static_cast<int>(run->failures().size()), failed);
+
+  // and none of it without verify_top
+  Recording plain;
+  c.verify_top = 0;
+  auto off = Evolution::create(c, 7);
+  off->initialize(plain);
+  while (!off->finished()) off->step(plain);
+  EXPECT_TRUE(plain.reference.empty());
+}
+
+TEST(Evolution, WithoutReferenceConditionsVerifyTopIsALogicError) {
+  FunctionEvaluator eval(analytic_fitness);
+  Config c = small_config(4, 2);
+  c.verify_top = 2;
+  auto run = Evolution::create(c, 1);
+  EXPECT_THROW(run->initialize(eval), std::logic_error);
+  EXPECT_FALSE(run->initialized());
+}
+
 TEST(Evolution, WallSecondsAreTheCallers) {
   FunctionEvaluator eval(analytic_fitness);
   auto run = Evolution::create(small_config(4, 2), 1);

@@ -283,6 +283,40 @@ TEST(ProcessPool, AnEvolutionIsIdenticalForOneTwoAndThreeWorkers) {
   }
 }
 
+TEST(ProcessPool, ReferenceJobsRunTheReferenceFunctionAndAnEvolutionWithThemIsIdenticalForAnyWorkerCount) {
+  const auto half = [](const robot::Robot& r) {
+    Evaluation e = analytic_fitness(r);
+    if (r.modules.size() % 2 == 0) e.fitness *= 0.5;
+    return e;
+  };
+  const std::vector<robot::Robot> some = robots(6, 3);
+  ProcessPool pool(analytic_fitness, {2, 10.0}, half);
+  const auto own = pool.evaluate(some);
+  const auto reference = pool.evaluate_reference(some);
+  for (std::size_t i = 0; i < some.size(); ++i) {
+    EXPECT_EQ(own[i], analytic_fitness(some[i]));
+    EXPECT_EQ(reference[i], half(some[i]));
+  }
+  // a pool without them fails such jobs, and says why
+  ProcessPool bare(analytic_fitness, {1, 10.0});
+  for (const auto& e : bare.evaluate_reference(some)) EXPECT_EQ(e, (Evaluation{0.0, "this pool has no reference conditions"}));
+
+  Config c = small_config(10, 4);
+  c.verify_top = 3;
+  const auto run = [&](Evaluator& e) {
+    auto evo = Evolution::create(c, 42);
+    evo->initialize(e);
+    while (!evo->finished()) evo->step(e);
+    return evo->checkpoint();
+  };
+  FunctionEvaluator in_process(analytic_fitness, half);
+  const std::string expected = run(in_process);
+  for (int workers : {1, 3}) {
+    ProcessPool p(analytic_fitness, {workers, 10.0}, half);
+    EXPECT_EQ(run(p), expected) << workers << " workers";
+  }
+}
+
 TEST(ProcessPool, ARunWithCrashingRobotsGoesOn) {
   // robots whose root is a powered module with a large amplitude crash the worker
   const auto crashes = [](const robot::Robot& r) {
@@ -324,6 +358,13 @@ TEST(JobCodec, JobsAndResultsReadBackExactlyAndMalformedOnesAreRefused) {
   EXPECT_TRUE(robot::identical(back->robot, robot));
   EXPECT_FALSE(decode_job(std::string_view(job).substr(0, job.size() - 1)).has_value());
   EXPECT_FALSE(decode_job(job + "x").has_value());
+  EXPECT_FALSE(back->reference);
+  const auto reference = decode_job(encode_job(7, robot, true));
+  ASSERT_TRUE(reference.has_value());
+  EXPECT_TRUE(reference->reference);
+  std::string bad = job;
+  bad[4] = 2;  // the flag after the index is 0 or 1
+  EXPECT_FALSE(decode_job(bad).has_value());
 
   const Evaluation e{0.1 + 0.2, "worker crashed (signal 11)"};
   const std::string result = encode_result(3, e);

@@ -86,6 +86,29 @@ TEST(SimEvaluator, AnEpisodeThatBlowsUpFailsTheRobotAndSaysUnderWhat) {
   EXPECT_EQ(e.failure, one.failure);  // the nominal episode fails first and is named plainly
 }
 
+// what a child of verify_top runs besides its own episodes: the least distance of those
+// that `adam verify` compares with the nominal one
+TEST(SimEvaluator, TheReferenceEvaluationIsTheLeastDistanceOfVerifysConditions) {
+  const robot::Robot robot = example("caterpillar");
+  const sim::Verification v = sim::verify(robot, short_settings());
+  ASSERT_EQ(v.conditions.size(), sim::reference_conditions(robot).size());
+  double least = v.conditions.front().distance;
+  for (const auto& c : v.conditions) least = std::min(least, c.distance);
+  const auto e = reference_evaluator(short_settings())(robot);
+  EXPECT_EQ(e.failure, "");
+  EXPECT_EQ(e.fitness, least);
+
+  sim::Settings wild = short_settings();  // as above: the hinges fly past their stops
+  wild.motor_stiffness = 100;
+  wild.motor_damping = 0.001;
+  wild.torque_limit = 100;
+  wild.speed_limit = 1000;
+  wild.dt = 0.02;
+  const auto failed = reference_evaluator(wild)(example("snake"));
+  EXPECT_EQ(failed.fitness, 0);
+  EXPECT_NE(failed.failure.find(" (under "), std::string::npos) << failed.failure;
+}
+
 // the exact solver in the first perturbed episode, for the robots it takes: the friction
 // it computes is another model's, and a gait that needs QuickStep's does not score
 TEST(SimEvaluator, TheFirstPerturbedEpisodeIsTheExactSolversWhereItTakesTheRobot) {

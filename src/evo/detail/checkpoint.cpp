@@ -226,6 +226,7 @@ std::string encode_checkpoint(const GaState& s) {
   payload.i32(s.config.genes.one_frequency);
   payload.i32(s.config.protect_new_bodies);
   for (const auto& ind : s.population) payload.i32(ind.body_born);
+  payload.i32(s.config.verify_top);
 
   core::ByteWriter out;
   out.raw(kMagic);
@@ -278,8 +279,10 @@ core::Result<GaState> decode_checkpoint(std::string_view bytes, const std::strin
   if (version >= kCheckpointVersionWithoutRobust) s.context = in.str();
   s.config.robust_evaluations = version >= kCheckpointVersionWithoutOneFrequency ? in.i32() : 1;
   s.config.genes.one_frequency = version >= kCheckpointVersionWithoutProtection ? in.i32() : 0;
-  s.config.protect_new_bodies = version >= kCheckpointVersion ? in.i32() : 0;
-  for (auto& ind : s.population) ind.body_born = version >= kCheckpointVersion ? in.i32() : ind.born;
+  const bool aged = version >= kCheckpointVersionWithoutVerifyTop;
+  s.config.protect_new_bodies = aged ? in.i32() : 0;
+  for (auto& ind : s.population) ind.body_born = aged ? in.i32() : ind.born;
+  s.config.verify_top = version >= kCheckpointVersion ? in.i32() : 0;
   if (!in.ok() || !in.at_end()) return refuse("its contents are malformed");
   const core::Diagnostics config_problems = validate(s.config);
   if (!config_problems.empty()) return refuse("its config is invalid: " + config_problems.front().message);
