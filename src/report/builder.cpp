@@ -98,10 +98,12 @@ class ReportBuilder {
     m_movie_seconds = static_cast<double>(film->trajectory.frames.size()) / film->trajectory.fps;
     m_notes.insert(m_notes.end(), film->notes.begin(), film->notes.end());
     // the run scored the robot by the least distance of its robust evaluation's episodes,
-    // of which the movie is the first (the nominal one): scored again the same way, it
-    // must get the same fitness
-    const double again =
-        runs::sim_evaluator(m_f.config.simulation, m_run.config().robust_evaluations)(best.robot).fitness;
+    // of which the movie is the first (the nominal one), and of the reference conditions
+    // when it would rank among verify_top: scored again the same way, it must get the
+    // same fitness
+    double again = runs::sim_evaluator(m_f.config.simulation, m_run.config().robust_evaluations)(best.robot).fitness;
+    if (again != best.fitness && m_run.config().verify_top > 0)
+      again = std::min(again, runs::reference_evaluator(m_f.config.simulation)(best.robot).fitness);
     if (again != best.fitness)
       m_notes.push_back({core::Severity::warning, m_f.dir, 0, 0,
                          "robot " + std::to_string(best.id) + " scored again: " + core::format_double(again) +

@@ -34,6 +34,7 @@ std::string run_json(const evo::Evolution& run, const RunRecord& record) {
   j["machine"] = {{"hostname", machine.hostname}, {"cpus", machine.cpus}, {"system", machine.system}};
   j["workers"] = clock.workers;
   j["robust_evaluations"] = state.config.robust_evaluations;
+  j["verify_top"] = state.config.verify_top;
   j["started"] = clock.started;
   j["ended"] = clock.ended.empty() ? nlohmann::json(nullptr) : nlohmann::json(clock.ended);
   j["sessions"] = clock.sessions;
