@@ -57,9 +57,10 @@ struct Config {
   /// 1: members are ranked by fitness and body age together (rank_by_fitness_and_age),
   /// so a new body is not outranked by older, better tuned ones; 0: by fitness alone
   int protect_new_bodies = 1;
-  /// a child whose fitness would place it among the verify_top best members also runs
-  /// the reference conditions of `adam verify` (Evaluator::evaluate_reference), and its
-  /// fitness is the least distance of all its episodes; 0: no child does; in [0, 10000]
+  /// a child that would rank among the verify_top best of the population and its own
+  /// batch also runs the reference conditions of `adam verify`
+  /// (Evaluator::evaluate_reference), and its fitness is the least distance of all its
+  /// episodes; 0: no child does; in [0, 10000]
   int verify_top = 0;
   // how evaluation is spread (process_pool.h); results do not depend on these, except
   // that an evaluation hitting the time limit scores 0

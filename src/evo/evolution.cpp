@@ -1,8 +1,6 @@
 #include "evo/evolution.h"
 
 #include <algorithm>
-#include <functional>
-#include <limits>
 #include <set>
 #include <stdexcept>
 
@@ -34,7 +32,6 @@ std::vector<Evaluation> evaluate_batch(Evaluator& evaluator, const std::vector<r
 // keeps the least of its two fitnesses, and a failure under them fails it.
 void verify(Evaluator& evaluator, const std::vector<robot::Robot>& robots, const std::vector<std::size_t>& which,
             std::vector<Evaluation>& results) {
-  if (which.empty()) return;
   std::vector<robot::Robot> chosen;
   chosen.reserve(which.size());
   for (const std::size_t i : which) chosen.push_back(robots[i]);
@@ -50,16 +47,31 @@ void verify(Evaluator& evaluator, const std::vector<robot::Robot>& robots, const
   }
 }
 
-// which of the batch to verify: those that went somewhere and beat `threshold`, the best
-// `most` of them (the earlier child first among equals)
-std::vector<std::size_t> to_verify(const std::vector<Evaluation>& results, double threshold, std::size_t most) {
-  std::vector<std::size_t> out;
-  for (std::size_t i = 0; i < results.size(); ++i)
-    if (results[i].failure.empty() && results[i].fitness > 0 && results[i].fitness > threshold) out.push_back(i);
-  std::stable_sort(out.begin(), out.end(), [&](std::size_t a, std::size_t b) { return results[a].fitness > results[b].fitness; });
-  if (out.size() > most) out.resize(most);
-  std::sort(out.begin(), out.end());
-  return out;
+// Verifies the children of the batch that rank among the `top` best of the members and
+// the batch together, by the fitness known so far, round after round (a verified child
+// may fall back and let another in) until none of those is left unverified. Members rank
+// ahead of children they tie with, children in batch order; one that went nowhere has
+// nothing to verify.
+void verify_best(Evaluator& evaluator, const std::vector<Individual>& members, int top,
+                 const std::vector<robot::Robot>& robots, std::vector<Evaluation>& results) {
+  std::vector<bool> verified(results.size(), false);
+  for (;;) {
+    std::vector<std::pair<double, std::ptrdiff_t>> ranked;  // fitness, child index or -1
+    for (const auto& m : members) ranked.emplace_back(m.fitness, -1);
+    for (std::size_t i = 0; i < results.size(); ++i)
+      if (results[i].failure.empty()) ranked.emplace_back(results[i].fitness, static_cast<std::ptrdiff_t>(i));
+    std::stable_sort(ranked.begin(), ranked.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+    std::vector<std::size_t> which;
+    for (std::size_t k = 0; k < ranked.size() && k < static_cast<std::size_t>(top); ++k) {
+      const auto [fitness, child] = ranked[k];
+      if (child >= 0 && !verified[static_cast<std::size_t>(child)] && fitness > 0)
+        which.push_back(static_cast<std::size_t>(child));
+    }
+    if (which.empty()) return;
+    std::sort(which.begin(), which.end());
+    verify(evaluator, robots, which, results);
+    for (const std::size_t i : which) verified[i] = true;
+  }
 }
 
 std::vector<double> fitness_of(const std::vector<Individual>& population) {
@@ -118,8 +130,7 @@ const LogRow& Evolution::initialize(Evaluator& evaluator) {
     robots.push_back(random_robot(rng, c));
   }
   std::vector<Evaluation> results = evaluate_batch(evaluator, robots);
-  if (c.verify_top > 0)
-    verify(evaluator, robots, to_verify(results, -std::numeric_limits<double>::infinity(), c.verify_top), results);
+  if (c.verify_top > 0) verify_best(evaluator, {}, c.verify_top, robots, results);
 
   LogRow counts;
   for (std::size_t i = 0; i < robots.size(); ++i) {
@@ -161,16 +172,10 @@ const LogRow& Evolution::step(Evaluator& evaluator) {
     robots.push_back(children.back().robot);
   }
 
-  // 2. one batch; nothing has changed yet if it throws. A child that would rank among
-  //    the verify_top best members as they are now also runs the reference conditions
+  // 2. one batch; nothing has changed yet if it throws. The children that would rank
+  //    among the verify_top best also run the reference conditions
   std::vector<Evaluation> results = evaluate_batch(evaluator, robots);
-  if (c.verify_top > 0) {
-    std::vector<double> f = fitness_of(m_state.population);
-    std::sort(f.begin(), f.end(), std::greater<>());
-    const auto top = static_cast<std::size_t>(c.verify_top);
-    const double threshold = top <= f.size() ? f[top - 1] : -std::numeric_limits<double>::infinity();
-    verify(evaluator, robots, to_verify(results, threshold, results.size()), results);
-  }
+  if (c.verify_top > 0) verify_best(evaluator, m_state.population, c.verify_top, robots, results);
 
   // 3. insert in child order, each replacing a member drawn by rank from the population
   //    as the previous insertions left it

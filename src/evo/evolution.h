@@ -11,9 +11,9 @@
 // invalid child is replaced by a random robot), evaluates them as one batch, then inserts
 // them one by one in child order, each replacing a member drawn with p_r (selection.h)
 // from the population as it is at that moment. With Config::verify_top, the children
-// that would rank among that many best members (and the best of the first population)
-// run the reference conditions as a second batch first (Evaluator::evaluate_reference),
-// so a member's fitness is fixed at its birth.
+// that would rank among that many best of the members and the batch together run the
+// reference conditions first, in as many more batches as it takes
+// (Evaluator::evaluate_reference), so a member's fitness is fixed at its birth.
 //
 // NOTE: determinism. The state holds no generator: every draw comes from
 // stream(seed, iteration, index, purpose) (streams.h), and the batch's results are stored

@@ -239,8 +239,24 @@ class Recording final : public Evaluator {
   std::vector<std::vector<robot::Robot>> own, reference;
 };
 
+// the children's final fitnesses, ranked with the members as the evolution ranks them
+// (members first among equals, then children in batch order): the N-th best fitness, and
+// the children among the N best
+std::pair<double, std::set<std::size_t>> top_of(const std::vector<Individual>& members,
+                                                 const std::vector<Evaluation>& children, std::size_t n) {
+  std::vector<std::pair<double, std::ptrdiff_t>> ranked;
+  for (const auto& m : members) ranked.emplace_back(m.fitness, -1);
+  for (std::size_t i = 0; i < children.size(); ++i)
+    if (children[i].failure.empty()) ranked.emplace_back(children[i].fitness, static_cast<std::ptrdiff_t>(i));
+  std::stable_sort(ranked.begin(), ranked.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+  std::set<std::size_t> in;
+  for (std::size_t k = 0; k < n && k < ranked.size(); ++k)
+    if (ranked[k].second >= 0) in.insert(static_cast<std::size_t>(ranked[k].second));
+  return {ranked[std::min(n, ranked.size()) - 1].first, in};
+}
+
 TEST(Evolution, ChildrenThatWouldRankAmongTheBestAlsoRunTheReferenceConditions) {
-  Config c = small_config(12, 6);
+  Config c = small_config(12, 8);
   c.verify_top = 3;
   c.max_random_modules = 9;
   Recording eval;
@@ -248,55 +264,53 @@ TEST(Evolution, ChildrenThatWouldRankAmongTheBestAlsoRunTheReferenceConditions) 
   ASSERT_TRUE(run.ok());
   const auto own_of = [](const robot::Robot& r) { return analytic_fitness(r).fitness; };
 
-  // the first population: its three best, in their order in the batch
-  run->initialize(eval);
-  ASSERT_EQ(eval.own.size(), 1u);
-  ASSERT_EQ(eval.reference.size(), 1u);
-  std::vector<std::size_t> order(eval.own[0].size());
-  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-  std::stable_sort(order.begin(), order.end(),
-                   [&](std::size_t a, std::size_t b) { return own_of(eval.own[0][a]) > own_of(eval.own[0][b]); });
-  order.resize(3);
-  std::sort(order.begin(), order.end());
-  std::vector<robot::Robot> best3;
-  for (const std::size_t i : order) best3.push_back(eval.own[0][i]);
-  EXPECT_EQ(eval.reference[0], best3);
-
-  int lowered = 0, failed = 0;
-  for (int it = 1; it <= c.iterations; ++it) {
-    std::vector<double> f;
-    for (const auto& ind : run->population()) f.push_back(ind.fitness);
-    std::sort(f.begin(), f.end(), std::greater<>());
-    const double threshold = f[2];
+  int lowered = 0, failed = 0, passed_over = 0;
+  std::vector<Individual> before;
+  for (int it = 0; it <= c.iterations; ++it) {
     const std::uint64_t first_id = run->state().next_id;
     const std::size_t reference_batches = eval.reference.size();
-    run->step(eval);
-    // exactly the children that beat the third best member as it was, in child order
+    if (it == 0) run->initialize(eval);
+    else run->step(eval);
     const auto& children = eval.own.back();
-    std::vector<robot::Robot> expected;
-    for (const auto& r : children)
-      if (own_of(r) > threshold && own_of(r) > 0) expected.push_back(r);
-    ASSERT_EQ(eval.reference.size(), reference_batches + (expected.empty() ? 0 : 1)) << "iteration " << it;
-    if (!expected.empty()) {
-      EXPECT_EQ(eval.reference.back(), expected) << "iteration " << it;
-    }
-    // each of those keeps the least of its own and its reference distance, or the failure
-    for (std::size_t k = 0; k < children.size(); ++k) {
-      const robot::Robot& r = children[k];
-      const bool verified = own_of(r) > threshold && own_of(r) > 0;
+    std::vector<robot::Robot> verified_robots;
+    for (std::size_t b = reference_batches; b < eval.reference.size(); ++b)
+      verified_robots.insert(verified_robots.end(), eval.reference[b].begin(), eval.reference[b].end());
+    // each child's fitness as the run gives it: the least of both, or the failure
+    std::vector<Evaluation> final;
+    std::vector<bool> verified;
+    for (const auto& r : children) {
+      const bool v = std::find(verified_robots.begin(), verified_robots.end(), r) != verified_robots.end();
       const Evaluation ref = Recording::reference_of(r);
-      const double want = !verified ? own_of(r) : ref.failure.empty() ? std::min(own_of(r), ref.fitness) : 0.0;
-      if (verified && !ref.failure.empty()) ++failed;
-      if (verified && ref.failure.empty() && ref.fitness < own_of(r)) ++lowered;
+      verified.push_back(v);
+      final.push_back(!v ? analytic_fitness(r) : !ref.failure.empty() ? ref : Evaluation{std::min(own_of(r), ref.fitness), ""});
+      if (v && !ref.failure.empty()) ++failed;
+      if (v && ref.failure.empty() && ref.fitness < own_of(r)) ++lowered;
+    }
+    // no child among the three best of the members and the batch is left unverified, and
+    // every verified one was among them by its own distance (the third best only falls
+    // as the rounds lower children)
+    const auto [third, best] = top_of(before, final, 3);
+    const double members_third = before.empty() ? 0.0 : top_of(before, {}, 3).first;
+    for (std::size_t k = 0; k < children.size(); ++k) {
+      if (best.count(k) && own_of(children[k]) > 0) {
+        EXPECT_TRUE(verified[k]) << "iteration " << it << ", child " << k;
+      }
+      if (verified[k]) {
+        EXPECT_GE(own_of(children[k]), third) << "iteration " << it << ", child " << k;
+      }
+      if (!before.empty() && !verified[k] && own_of(children[k]) > members_third) ++passed_over;
       for (const auto& ind : run->population()) {  // unless a later child replaced it
         if (ind.id == first_id + k) {
-          EXPECT_EQ(ind.fitness, want) << "iteration " << it << ", child " << k;
+          EXPECT_EQ(ind.fitness, final[k].fitness) << "iteration " << it << ", child " << k;
+          EXPECT_EQ(ind.failure, final[k].failure);
         }
       }
     }
+    before = run->population();
   }
   EXPECT_GT(lowered, 0);  // or the test would show nothing
   EXPECT_GT(failed, 0);
+  EXPECT_GT(passed_over, 0);  // above the third best member, but not among the three best with its batch
   for (const auto& x : run->failures()) EXPECT_EQ(x.reason, "blew up (under dt/4)");
   EXPECT_EQ(static_cast<int>(run->failures().size()), failed);
 
