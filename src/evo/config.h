@@ -61,7 +61,7 @@ struct Config {
   /// batch also runs the reference conditions of `adam verify`
   /// (Evaluator::evaluate_reference), and its fitness is the least distance of all its
   /// episodes; 0: no child does; in [0, 10000]
-  int verify_top = 0;
+  int verify_top = 10;
   // how evaluation is spread (process_pool.h); results do not depend on these, except
   // that an evaluation hitting the time limit scores 0
   int workers = 0;                  ///< evaluation processes, in [0, 256]; 0 = one per core

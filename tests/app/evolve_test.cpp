@@ -63,6 +63,7 @@ TEST_F(Evolve, WritesACompleteRunFolder) {
   EXPECT_FALSE(j["ended"].is_null());
   EXPECT_EQ(j["machine"]["cpus"].get<int>() > 0, true);
   EXPECT_EQ(j["robust_evaluations"], 3);  // the default
+  EXPECT_EQ(j["verify_top"], 2);          // the tiny config's
   // the hall of fame verified: one verdict per robot, in the shape the report reads
   ASSERT_EQ(j["hall_of_fame"].size(), 10u);
   for (std::size_t i = 0; i < 10; ++i) {
@@ -155,6 +156,7 @@ TEST_F(Evolve, SavedBestReSimulatesToItsLoggedFitness) {
 TEST_F(Evolve, OneRobustEvaluationIsTheNominalEpisode) {
   std::string one = kTinyConfig;
   one.replace(one.find("workers = 2\n"), 12, "workers = 2\nrobust_evaluations = 1\n");
+  one.replace(one.find("verify_top = 2"), 14, "verify_top = 0");  // no reference episodes either
   write_file(tmp / "one.toml", one);
   const std::string dir = tmp / "one";
   ASSERT_EQ(run_adam({"evolve", tmp / "one.toml", "--out", dir, "--quiet", "--no-report"}, tmp / "one.log"), 0)

@@ -17,6 +17,7 @@ inline Config small_config(int population = 12, int iterations = 6) {
   Config c;
   c.population = population;
   c.iterations = iterations;
+  c.verify_top = 0;  // the analytic fitness has no reference conditions
   return c;
 }
 

@@ -20,6 +20,7 @@ inline const char* kTinyConfig = R"(seed = 11
 [evolution]
 population = 10
 iterations = 6
+verify_top = 2  # of the default 10 a population of 10 would verify nearly every child
 workers = 2
 [simulation]
 seconds = 1.5
