@@ -1,8 +1,7 @@
 #pragma once
 // What an evaluating process receives and sends back, as bytes: a job is a robot with its
 // place in the batch and which of its episodes to run, a result is that place with the
-// robot's evaluation. Worker processes
-// and MPI ranks speak it alike.
+// robot's evaluation. Worker processes and MPI ranks speak it alike.
 
 #include <cstdint>
 #include <optional>
