@@ -1,5 +1,6 @@
 #include "evo/evaluator.h"
 
+#include <algorithm>
 #include <cmath>
 #include <exception>
 #include <stdexcept>
@@ -25,6 +26,12 @@ Evaluation sanitized(Evaluation e) {
   }
   if (!e.failure.empty()) e.fitness = 0.0;
   return e;
+}
+
+Evaluation least_of(const Evaluation& own, const Evaluation& reference) {
+  if (!own.failure.empty()) return own;
+  if (!reference.failure.empty()) return reference;
+  return {std::min(own.fitness, reference.fitness), ""};
 }
 
 std::vector<Evaluation> Evaluator::evaluate_reference(const std::vector<robot::Robot>&) {

@@ -38,6 +38,10 @@ Evaluation evaluate_guarded(const EvaluateOne& fn, const robot::Robot& robot);
 /// and so does a fitness that is not finite (with that as the reason).
 Evaluation sanitized(Evaluation evaluation);
 
+/// A robot's evaluation once it has also run the reference conditions: the least of the
+/// two distances, or the first failure (its own, then the reference one).
+Evaluation least_of(const Evaluation& own, const Evaluation& reference);
+
 /// Evaluates the batch one robot after the other in this process: by `fn`, and under the
 /// reference conditions by `reference` (without it, as the base class does).
 class FunctionEvaluator final : public Evaluator {

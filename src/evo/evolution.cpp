@@ -39,12 +39,7 @@ void verify(Evaluator& evaluator, const std::vector<robot::Robot>& robots, const
   if (reference.size() != chosen.size())
     throw std::logic_error("the evaluator returned " + std::to_string(reference.size()) + " reference results for " +
                            std::to_string(chosen.size()) + " robots");
-  for (std::size_t k = 0; k < which.size(); ++k) {
-    Evaluation& own = results[which[k]];
-    const Evaluation e = sanitized(reference[k]);
-    if (!e.failure.empty()) own = e;
-    else own.fitness = std::min(own.fitness, e.fitness);
-  }
+  for (std::size_t k = 0; k < which.size(); ++k) results[which[k]] = least_of(results[which[k]], sanitized(reference[k]));
 }
 
 // Verifies the children of the batch that rank among the `top` best of the members and

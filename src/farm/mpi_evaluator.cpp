@@ -117,9 +117,7 @@ void serve_mpi_rank(const evo::EvaluateOne& fn, const evo::EvaluateOne& referenc
     const auto job = decode_job(bytes);
     if (!job) throw std::runtime_error("malformed job from MPI rank 0");
     arm_watchdog(time_limit);
-    const evo::Evaluation e = job->reference && !reference
-                                  ? evo::Evaluation{0.0, "this rank has no reference conditions"}
-                                  : evo::evaluate_guarded(job->reference ? reference : fn, job->robot);
+    const evo::Evaluation e = evo::evaluate_guarded(job->reference ? reference : fn, job->robot);
     arm_watchdog(0.0);
     send(encode_result(job->index, e), 0, kResultTag);
   }

@@ -101,9 +101,10 @@ class ReportBuilder {
     // of which the movie is the first (the nominal one), and of the reference conditions
     // when it would rank among verify_top: scored again the same way, it must get the
     // same fitness
-    double again = runs::sim_evaluator(m_f.config.simulation, m_run.config().robust_evaluations)(best.robot).fitness;
+    const evo::Evaluation own = runs::sim_evaluator(m_f.config.simulation, m_run.config().robust_evaluations)(best.robot);
+    double again = own.fitness;
     if (again != best.fitness && m_run.config().verify_top > 0)
-      again = std::min(again, runs::reference_evaluator(m_f.config.simulation)(best.robot).fitness);
+      again = evo::least_of(own, runs::reference_evaluator(m_f.config.simulation)(best.robot)).fitness;
     if (again != best.fitness)
       m_notes.push_back({core::Severity::warning, m_f.dir, 0, 0,
                          "robot " + std::to_string(best.id) + " scored again: " + core::format_double(again) +

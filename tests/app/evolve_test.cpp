@@ -140,16 +140,21 @@ TEST_F(Evolve, SavedBestReSimulatesToItsLoggedFitness) {
   const auto at = text.find("# fitness ") + 10;
   const double logged = *core::parse_double(text.substr(at, text.find(' ', at) - at));
   EXPECT_EQ(logged, j["best"]["fitness"].get<double>());
-  // the fitness is the least of robust_evaluations episodes, the nominal one among them
+  // the fitness is the least of robust_evaluations episodes, the nominal one among them,
+  // and of the reference conditions (the best ranked among the verify_top best at birth)
   const auto config = runs::load_config(dir + "/config.toml");
   ASSERT_TRUE(config.ok());
   ASSERT_EQ(config->evolution.robust_evaluations, 3);
+  ASSERT_GT(config->evolution.verify_top, 0);
   ASSERT_EQ(run_adam({"simulate", best, "--config", dir + "/config.toml", "--json"}, tmp / "sim.log"), 0);
   const auto sim = nlohmann::json::parse(read_file(tmp / "sim.log"));
   EXPECT_GE(sim["fitness"].get<double>(), logged);
   const auto robot = script::load(text, best, {config->simulation.cube_size, config->simulation.cube_mass});
   ASSERT_TRUE(robot.ok());
-  const double again = runs::sim_evaluator(config->simulation, config->evolution.robust_evaluations)(robot->robot).fitness;
+  const double again =
+      evo::least_of(runs::sim_evaluator(config->simulation, config->evolution.robust_evaluations)(robot->robot),
+                    runs::reference_evaluator(config->simulation)(robot->robot))
+          .fitness;
   EXPECT_EQ(std::memcmp(&again, &logged, sizeof(double)), 0) << again << " vs " << logged;
 }
 
