@@ -46,8 +46,8 @@ void verify(Evaluator& evaluator, const std::vector<robot::Robot>& robots, const
 // the batch together, by the fitness known so far, round after round (a verified child
 // may fall back and let another in) until none of those is left unverified. Members rank
 // ahead of children they tie with, children in batch order; one that went nowhere has
-// nothing to verify.
-void verify_best(Evaluator& evaluator, const std::vector<Individual>& members, int top,
+// nothing to verify. Returns how many children it verified.
+int verify_best(Evaluator& evaluator, const std::vector<Individual>& members, int top,
                  const std::vector<robot::Robot>& robots, std::vector<Evaluation>& results) {
   std::vector<bool> verified(results.size(), false);
   for (;;) {
@@ -62,7 +62,7 @@ void verify_best(Evaluator& evaluator, const std::vector<Individual>& members, i
       if (child >= 0 && !verified[static_cast<std::size_t>(child)] && fitness > 0)
         which.push_back(static_cast<std::size_t>(child));
     }
-    if (which.empty()) return;
+    if (which.empty()) return static_cast<int>(std::count(verified.begin(), verified.end(), true));
     std::sort(which.begin(), which.end());
     verify(evaluator, robots, which, results);
     for (const std::size_t i : which) verified[i] = true;
@@ -125,9 +125,9 @@ const LogRow& Evolution::initialize(Evaluator& evaluator) {
     robots.push_back(random_robot(rng, c));
   }
   std::vector<Evaluation> results = evaluate_batch(evaluator, robots);
-  if (c.verify_top > 0) verify_best(evaluator, {}, c.verify_top, robots, results);
-
   LogRow counts;
+  if (c.verify_top > 0) counts.verified = verify_best(evaluator, {}, c.verify_top, robots, results);
+
   for (std::size_t i = 0; i < robots.size(); ++i) {
     Individual ind{m_state.next_id++, {}, Operator::random, 0, std::move(robots[i]), results[i].fitness,
                    results[i].failure};
@@ -148,6 +148,7 @@ const LogRow& Evolution::initialize(Evaluator& evaluator) {
   row.iteration = 0;
   row.evaluations = m_state.evaluations;
   row.failed = counts.failed;
+  row.verified = counts.verified;
   m_state.log.push_back(row);
   return m_state.log.back();
 }
@@ -170,7 +171,7 @@ const LogRow& Evolution::step(Evaluator& evaluator) {
   // 2. one batch; nothing has changed yet if it throws. The children that would rank
   //    among the verify_top best also run the reference conditions
   std::vector<Evaluation> results = evaluate_batch(evaluator, robots);
-  if (c.verify_top > 0) verify_best(evaluator, m_state.population, c.verify_top, robots, results);
+  const int verified = c.verify_top > 0 ? verify_best(evaluator, m_state.population, c.verify_top, robots, results) : 0;
 
   // 3. insert in child order, each replacing a member drawn by rank from the population
   //    as the previous insertions left it
@@ -207,6 +208,7 @@ const LogRow& Evolution::step(Evaluator& evaluator) {
   row.evaluations = m_state.evaluations;
   row.invalid = invalid;
   row.failed = failed;
+  row.verified = verified;
   m_state.log.push_back(row);
   return m_state.log.back();
 }

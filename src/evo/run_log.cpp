@@ -46,6 +46,7 @@ LogTotals totals(const std::vector<LogRow>& log) {
   for (const auto& row : log) {
     t.invalid += row.invalid;
     t.failed += row.failed;
+    t.verified += row.verified;
   }
   return t;
 }

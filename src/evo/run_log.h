@@ -21,6 +21,7 @@ struct LogRow {
   int diversity = 0;              ///< distinct bodies in the population, in [1, population] (distinct_bodies)
   int invalid = 0;                ///< children of this iteration replaced by random robots
   int failed = 0;                 ///< evaluations of this iteration that failed (scored 0 with a reason)
+  int verified = 0;               ///< children of this iteration that also ran the reference conditions (verify_top)
   double wall_seconds = 0.0;      ///< s; not computed here: the caller measures and sets it
 
   bool operator==(const LogRow&) const = default;
@@ -52,12 +53,13 @@ int distinct_bodies(const std::vector<Individual>& population);
 struct LogTotals {
   int invalid = 0;  ///< children replaced by random robots
   int failed = 0;   ///< evaluations that failed
+  int verified = 0; ///< children that also ran the reference conditions
 };
 
 LogTotals totals(const std::vector<LogRow>& log);
 
-/// The statistics columns of `population`; iteration, evaluations, invalid and failed
-/// are left for the caller.
+/// The statistics columns of `population`; iteration, evaluations, invalid, failed and
+/// verified are left for the caller.
 LogRow summarize(const std::vector<Individual>& population);
 
 }  // namespace adam::evo

@@ -48,6 +48,8 @@ RunFacts run_facts(const runs::RunFolder& f) {
   const evo::LogTotals totals = evo::totals(state.log);
   x.invalid_children = totals.invalid;
   x.failed_evaluations = totals.failed;
+  x.verify_top = state.config.verify_top;
+  x.verified_robots = totals.verified;
   x.iterations = state.iteration;
   x.iterations_planned = state.config.iterations;
   x.population = state.config.population;

@@ -88,13 +88,13 @@ core::Result<RunLock> create_run_folder(const std::string& dir, const RunConfig&
 
 std::string log_csv(const std::vector<evo::LogRow>& log) {
   std::string out =
-      "iteration,evaluations,best,median,mean,worst,mean_modules,diversity,invalid,failed,wall_seconds\n";
+      "iteration,evaluations,best,median,mean,worst,mean_modules,diversity,invalid,failed,verified,wall_seconds\n";
   for (const auto& r : log) {
     out += std::to_string(r.iteration) + "," + std::to_string(r.evaluations) + "," + core::format_double(r.best) + "," +
            core::format_double(r.median) + "," + core::format_double(r.mean) + "," + core::format_double(r.worst) +
            "," + core::format_double(r.mean_modules) + "," + std::to_string(r.diversity) + "," +
-           std::to_string(r.invalid) + "," + std::to_string(r.failed) + "," + core::format_fixed(r.wall_seconds, 3) +
-           "\n";
+           std::to_string(r.invalid) + "," + std::to_string(r.failed) + "," + std::to_string(r.verified) + "," +
+           core::format_fixed(r.wall_seconds, 3) + "\n";
   }
   return out;
 }

@@ -45,7 +45,7 @@ TEST_F(Evolve, WritesACompleteRunFolder) {
   const std::string log = read_file(dir + "/log.csv");
   EXPECT_EQ(std::count(log.begin(), log.end(), '\n'), 8);
   EXPECT_EQ(log.substr(0, log.find('\n')),
-            "iteration,evaluations,best,median,mean,worst,mean_modules,diversity,invalid,failed,wall_seconds");
+            "iteration,evaluations,best,median,mean,worst,mean_modules,diversity,invalid,failed,verified,wall_seconds");
   int bests = 0, fame = 0;
   for ([[maybe_unused]] const auto& e : fs::directory_iterator(dir + "/best")) ++bests;
   for ([[maybe_unused]] const auto& e : fs::directory_iterator(dir + "/hall_of_fame")) ++fame;
@@ -64,6 +64,7 @@ TEST_F(Evolve, WritesACompleteRunFolder) {
   EXPECT_EQ(j["machine"]["cpus"].get<int>() > 0, true);
   EXPECT_EQ(j["robust_evaluations"], 3);  // the default
   EXPECT_EQ(j["verify_top"], 2);          // the tiny config's
+  EXPECT_GE(j["verified_robots"].get<int>(), 2);  // at least the first population's two best
   // the hall of fame verified: one verdict per robot, in the shape the report reads
   ASSERT_EQ(j["hall_of_fame"].size(), 10u);
   for (std::size_t i = 0; i < 10; ++i) {

@@ -139,8 +139,10 @@ TEST(Checkpoint, TheContextTravelsAndAVersion2CheckpointStillReads) {
   GaState old = back->state();
   old.context.clear();
   // without the empty context (4 bytes), robust_evaluations (4), one_frequency (4),
-  // protect_new_bodies (4), the four members' body_born (4 each) and verify_top (4)
-  const auto read = decode_checkpoint(as_older(encode_checkpoint(old), 36, kCheckpointVersionWithoutContext));
+  // protect_new_bodies (4), the four members' body_born (4 each), verify_top (4) and each
+  // log row's verified (4 each)
+  const auto read =
+      decode_checkpoint(as_older(encode_checkpoint(old), 36 + 4 * old.log.size(), kCheckpointVersionWithoutContext));
   ASSERT_TRUE(read.ok()) << core::format_all(read.diagnostics());
   EXPECT_TRUE(read->context.empty());
   EXPECT_EQ(read->config.robust_evaluations, 1);  // what a run of that version evaluated with
@@ -155,7 +157,8 @@ TEST(Checkpoint, AVersion4CheckpointDrewAFrequencyPerModule) {
   c.robust_evaluations = 3;
   c.genes.one_frequency = 1;
   const GaState now = started(c, 53, eval, 1).state();
-  const auto read = decode_checkpoint(as_older(encode_checkpoint(now), 28, kCheckpointVersionWithoutOneFrequency));
+  const auto read =
+      decode_checkpoint(as_older(encode_checkpoint(now), 28 + 4 * now.log.size(), kCheckpointVersionWithoutOneFrequency));
   ASSERT_TRUE(read.ok()) << core::format_all(read.diagnostics());
   EXPECT_EQ(read->config.genes.one_frequency, 0);
   EXPECT_EQ(read->config.robust_evaluations, 3);
@@ -175,15 +178,17 @@ TEST(Checkpoint, BodyAgesTravelAndAVersion5CheckpointRankedByFitnessAlone) {
   EXPECT_EQ(back->population, now.population);
   EXPECT_EQ(back->config.protect_new_bodies, 1);
 
-  // without protect_new_bodies (4 bytes), the 20 body_born (4 each) and verify_top (4)
-  const auto read = decode_checkpoint(as_older(encode_checkpoint(now), 88, kCheckpointVersionWithoutProtection));
+  // without protect_new_bodies (4 bytes), the 20 body_born (4 each), verify_top (4) and the
+  // log rows' verified (4 each)
+  const auto read =
+      decode_checkpoint(as_older(encode_checkpoint(now), 88 + 4 * now.log.size(), kCheckpointVersionWithoutProtection));
   ASSERT_TRUE(read.ok()) << core::format_all(read.diagnostics());
   EXPECT_EQ(read->config.protect_new_bodies, 0);
   EXPECT_EQ(read->config.genes.one_frequency, now.config.genes.one_frequency);
   EXPECT_EQ(read->population, bodies_born_with_members(now.population));
 }
 
-TEST(Checkpoint, VerifyTopTravelsAndAVersion6CheckpointVerifiedNoChild) {
+TEST(Checkpoint, VerifyTopAndTheVerifiedCountTravelAndOlderCheckpointsVerifiedNoChild) {
   FunctionEvaluator eval(analytic_fitness, analytic_fitness);
   Config c = small_config(6, 3);
   c.verify_top = 2;
@@ -192,12 +197,23 @@ TEST(Checkpoint, VerifyTopTravelsAndAVersion6CheckpointVerifiedNoChild) {
   ASSERT_TRUE(back.ok()) << core::format_all(back.diagnostics());
   EXPECT_EQ(back->config.verify_top, 2);
   EXPECT_TRUE(*back == now);
-  // without verify_top (4 bytes)
-  const auto read = decode_checkpoint(as_older(encode_checkpoint(now), 4, kCheckpointVersionWithoutVerifyTop));
+  // some child was verified, and the count travels with the log
+  ASSERT_TRUE(std::any_of(now.log.begin(), now.log.end(), [](const LogRow& r) { return r.verified > 0; }));
+  EXPECT_EQ(back->log, now.log);
+  // without verify_top (4 bytes) and the log rows' verified (4 each)
+  const auto read =
+      decode_checkpoint(as_older(encode_checkpoint(now), 4 + 4 * now.log.size(), kCheckpointVersionWithoutVerifyTop));
   ASSERT_TRUE(read.ok()) << core::format_all(read.diagnostics());
   EXPECT_EQ(read->config.verify_top, 0);
   EXPECT_EQ(read->config.protect_new_bodies, now.config.protect_new_bodies);
   EXPECT_EQ(read->population, now.population);
+  for (const auto& row : read->log) EXPECT_EQ(row.verified, 0);
+  // a version 7 checkpoint had verify_top but no count of verified children
+  const auto seven =
+      decode_checkpoint(as_older(encode_checkpoint(now), 4 * now.log.size(), kCheckpointVersionWithoutVerified));
+  ASSERT_TRUE(seven.ok()) << core::format_all(seven.diagnostics());
+  EXPECT_EQ(seven->config.verify_top, 2);
+  for (const auto& row : seven->log) EXPECT_EQ(row.verified, 0);
 }
 
 TEST(Checkpoint, AConsistentlyForgedStateIsStillChecked) {

@@ -275,6 +275,7 @@ TEST(Evolution, ChildrenThatWouldRankAmongTheBestAlsoRunTheReferenceConditions) 
     std::vector<robot::Robot> verified_robots;
     for (std::size_t b = reference_batches; b < eval.reference.size(); ++b)
       verified_robots.insert(verified_robots.end(), eval.reference[b].begin(), eval.reference[b].end());
+    EXPECT_EQ(run->log().back().verified, static_cast<int>(verified_robots.size())) << "iteration " << it;
     // each child's fitness as the run gives it: the least of both, or the failure
     std::vector<Evaluation> final;
     std::vector<bool> verified;
@@ -321,6 +322,7 @@ TEST(Evolution, ChildrenThatWouldRankAmongTheBestAlsoRunTheReferenceConditions) 
   off->initialize(plain);
   while (!off->finished()) off->step(plain);
   EXPECT_TRUE(plain.reference.empty());
+  for (const auto& row : off->log()) EXPECT_EQ(row.verified, 0);
 }
 
 TEST(Evolution, WithoutReferenceConditionsVerifyTopIsALogicError) {

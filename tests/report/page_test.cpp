@@ -110,6 +110,21 @@ TEST(Page, ShowsTheRunsFacts) {
   EXPECT_NE(html.find("3.39\u00d7"), std::string::npos) << "1.266 m against the quadruped's 0.373 m";
 }
 
+TEST(Page, SaysHowManyRobotsWereVerifiedAtBirthWhenTheRunDid) {
+  ReportData d = sample();
+  const auto terms_of = [](const ReportData& data) {
+    return XmlDocument(render(data)).values("//dl[@class='facts']//dt");
+  };
+  const auto without = terms_of(d);
+  EXPECT_EQ(std::find(without.begin(), without.end(), "Verified at birth"), without.end());  // verify_top 0
+  d.run.verify_top = 10;
+  d.run.verified_robots = 122;
+  const std::string html = render(d);
+  const auto with = XmlDocument(html).values("//dl[@class='facts']//dt");
+  EXPECT_NE(std::find(with.begin(), with.end(), "Verified at birth"), with.end());
+  EXPECT_NE(html.find("122 (5.0 %), those that would rank among the 10 best"), std::string::npos) << "122 of 2,440";
+}
+
 TEST(Page, LinksEveryPictureAndFile) {
   XmlDocument doc(render(sample()));
   EXPECT_EQ(doc.count("//video/source[@src='best.mp4'][@type='video/mp4']"), 1u);
