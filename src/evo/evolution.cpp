@@ -48,7 +48,7 @@ void verify(Evaluator& evaluator, const std::vector<robot::Robot>& robots, const
 // ahead of children they tie with, children in batch order; one that went nowhere has
 // nothing to verify. Returns how many children it verified.
 int verify_best(Evaluator& evaluator, const std::vector<Individual>& members, int top,
-                 const std::vector<robot::Robot>& robots, std::vector<Evaluation>& results) {
+                const std::vector<robot::Robot>& robots, std::vector<Evaluation>& results) {
   std::vector<bool> verified(results.size(), false);
   for (;;) {
     std::vector<std::pair<double, std::ptrdiff_t>> ranked;  // fitness, child index or -1

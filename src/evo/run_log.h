@@ -53,7 +53,7 @@ int distinct_bodies(const std::vector<Individual>& population);
 struct LogTotals {
   int invalid = 0;  ///< children replaced by random robots
   int failed = 0;   ///< evaluations that failed
-  int verified = 0; ///< children that also ran the reference conditions
+  int verified = 0;  ///< children that also ran the reference conditions
 };
 
 LogTotals totals(const std::vector<LogRow>& log);

@@ -5,10 +5,10 @@
 //   size          u64, bytes of the payload
 //   payload       config, counters, population, archive, log, new bests, failures, context,
 //                 robust_evaluations, genes.one_frequency, protect_new_bodies, each
-//                 member's body_born, verify_top, then each log row's verified (version 2 had no context, read as
-//                 empty; versions 2 and 3 had no robust_evaluations, read as 1: one
-//                 episode per robot; versions 2 to 4 had no one_frequency, read as 0: a
-//                 frequency per module;
+//                 member's body_born, verify_top, then each log row's verified (version 2
+//                 had no context, read as empty; versions 2 and 3 had no
+//                 robust_evaluations, read as 1: one episode per robot; versions 2 to 4
+//                 had no one_frequency, read as 0: a frequency per module;
 //                 versions 2 to 5 had neither protect_new_bodies nor body_born, read as 0
 //                 and as the member's birth: ranked by fitness alone, as those runs were;
 //                 versions 2 to 6 had no verify_top, read as 0: no child verified;
