@@ -50,6 +50,7 @@ void verify(Evaluator& evaluator, const std::vector<robot::Robot>& robots, const
 int verify_best(Evaluator& evaluator, const std::vector<Individual>& members, int top,
                 const std::vector<robot::Robot>& robots, std::vector<Evaluation>& results) {
   std::vector<bool> verified(results.size(), false);
+  int count = 0;
   for (;;) {
     std::vector<std::pair<double, std::ptrdiff_t>> ranked;  // fitness, child index or -1
     for (const auto& m : members) ranked.emplace_back(m.fitness, -1);
@@ -62,10 +63,11 @@ int verify_best(Evaluator& evaluator, const std::vector<Individual>& members, in
       if (child >= 0 && !verified[static_cast<std::size_t>(child)] && fitness > 0)
         which.push_back(static_cast<std::size_t>(child));
     }
-    if (which.empty()) return static_cast<int>(std::count(verified.begin(), verified.end(), true));
+    if (which.empty()) return count;
     std::sort(which.begin(), which.end());
     verify(evaluator, robots, which, results);
     for (const std::size_t i : which) verified[i] = true;
+    count += static_cast<int>(which.size());
   }
 }
 

@@ -111,17 +111,15 @@ TEST(Page, ShowsTheRunsFacts) {
 }
 
 TEST(Page, SaysHowManyRobotsWereVerifiedAtBirthWhenTheRunDid) {
-  ReportData d = sample();
-  const auto terms_of = [](const ReportData& data) {
-    return XmlDocument(render(data)).values("//dl[@class='facts']//dt");
+  const auto shows_it = [](const std::vector<std::string>& terms) {
+    return std::find(terms.begin(), terms.end(), "Verified at birth") != terms.end();
   };
-  const auto without = terms_of(d);
-  EXPECT_EQ(std::find(without.begin(), without.end(), "Verified at birth"), without.end());  // verify_top 0
+  ReportData d = sample();  // verify_top 0
+  EXPECT_FALSE(shows_it(XmlDocument(render(d)).values("//dl[@class='facts']//dt")));
   d.run.verify_top = 10;
   d.run.verified_robots = 122;
   const std::string html = render(d);
-  const auto with = XmlDocument(html).values("//dl[@class='facts']//dt");
-  EXPECT_NE(std::find(with.begin(), with.end(), "Verified at birth"), with.end());
+  EXPECT_TRUE(shows_it(XmlDocument(html).values("//dl[@class='facts']//dt")));
   EXPECT_NE(html.find("122 (5.0 %), those that would rank among the 10 best"), std::string::npos) << "122 of 2,440";
 }
 
