@@ -102,6 +102,7 @@ bench: build
 	$(BUILD)/tests/bench_render
 	$(BUILD)/tests/bench_video_memory
 	$(BUILD)/tests/bench_export
+	$(BUILD)/tests/bench_verification
 
 clean:
 	rm -rf $(BUILD) $(SANITIZE_BUILD)

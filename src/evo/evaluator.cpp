@@ -34,6 +34,35 @@ Evaluation least_of(const Evaluation& own, const Evaluation& reference) {
   return {std::min(own.fitness, reference.fitness), ""};
 }
 
+EvaluationParts one_part(EvaluateOne fn) {
+  return {[](const robot::Robot&) { return 1; },
+          [fn = std::move(fn)](const robot::Robot& robot, int) { return fn(robot); }};
+}
+
+Evaluation least_of_parts(const std::vector<Evaluation>& parts) {
+  if (parts.empty()) return {0.0, "nothing to evaluate"};
+  Evaluation out = parts.front();
+  for (std::size_t k = 1; k < parts.size(); ++k) out = least_of(out, parts[k]);
+  return out;
+}
+
+Evaluation evaluate_parts(const EvaluationParts& parts, const robot::Robot& robot) {
+  int count = 0;
+  const Evaluation counted = evaluate_guarded(
+      [&](const robot::Robot& r) {
+        count = parts.count(r);
+        return Evaluation{};
+      },
+      robot);
+  if (!counted.failure.empty()) return counted;
+  std::vector<Evaluation> each;
+  for (int k = 0; k < count; ++k) {
+    each.push_back(evaluate_guarded([&](const robot::Robot& r) { return parts.part(r, k); }, robot));
+    if (!each.back().failure.empty()) break;
+  }
+  return least_of_parts(each);
+}
+
 std::vector<Evaluation> Evaluator::evaluate_reference(const std::vector<robot::Robot>&) {
   throw std::logic_error("this evaluator has no reference conditions");
 }
@@ -51,7 +80,7 @@ std::vector<Evaluation> FunctionEvaluator::evaluate(const std::vector<robot::Rob
 
 std::vector<Evaluation> FunctionEvaluator::evaluate_reference(const std::vector<robot::Robot>& robots) {
   if (!m_reference) return Evaluator::evaluate_reference(robots);
-  return each(m_reference, robots);
+  return each([this](const robot::Robot& r) { return evaluate_parts(m_reference, r); }, robots);
 }
 
 }  // namespace adam::evo

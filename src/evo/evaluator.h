@@ -21,6 +21,28 @@ struct Evaluation {
 /// the next), since which process and which call order score a robot are not fixed.
 using EvaluateOne = std::function<Evaluation(const robot::Robot&)>;
 
+/// A robot's evaluation cut into parts that can run in different processes at once:
+/// `count(robot)` parts, part k (0 <= k < count) scored by `part(robot, k)`, and the robot's
+/// evaluation is least_of_parts of theirs. The reference conditions are one part each, so
+/// that the few robots of a verification round still keep every worker busy. Both
+/// functions must depend on the robot alone, as EvaluateOne does.
+struct EvaluationParts {
+  std::function<int(const robot::Robot&)> count;
+  std::function<Evaluation(const robot::Robot&, int)> part;
+  explicit operator bool() const { return count && part; }
+};
+
+/// `fn` as a robot's only part.
+EvaluationParts one_part(EvaluateOne fn);
+
+/// The first failure among `parts`, in their order, else the least distance; no parts at
+/// all is a failure.
+Evaluation least_of_parts(const std::vector<Evaluation>& parts);
+
+/// All the parts of `robot` in this process, one after the other, each guarded as by
+/// evaluate_guarded; the first failure ends it, as it decides the result.
+Evaluation evaluate_parts(const EvaluationParts& parts, const robot::Robot& robot);
+
 class Evaluator {
  public:
   virtual ~Evaluator() = default;
@@ -46,14 +68,14 @@ Evaluation least_of(const Evaluation& own, const Evaluation& reference);
 /// reference conditions by `reference` (without it, as the base class does).
 class FunctionEvaluator final : public Evaluator {
  public:
-  explicit FunctionEvaluator(EvaluateOne fn, EvaluateOne reference = {})
+  explicit FunctionEvaluator(EvaluateOne fn, EvaluationParts reference = {})
       : m_fn(std::move(fn)), m_reference(std::move(reference)) {}
   std::vector<Evaluation> evaluate(const std::vector<robot::Robot>& robots) override;
   std::vector<Evaluation> evaluate_reference(const std::vector<robot::Robot>& robots) override;
 
  private:
   EvaluateOne m_fn;
-  EvaluateOne m_reference;
+  EvaluationParts m_reference;
 };
 
 }  // namespace adam::evo

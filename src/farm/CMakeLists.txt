@@ -2,6 +2,7 @@
 # adam) or on MPI ranks (libadam_mpi.so, the only MPI user, which adam evolve opens under MPI)
 add_library(adam_farm STATIC
   job_codec.cpp
+  batch_jobs.cpp
   worker_pool.cpp
   process_pool.cpp
   mpi_launcher.cpp)

@@ -1,14 +1,17 @@
 #include "farm/job_codec.h"
 
+#include <cstdint>
+
 #include "core/bytes.h"
 #include "robot/codec.h"
 
 namespace adam::farm {
 
-std::string encode_job(std::uint32_t index, const robot::Robot& robot, bool reference) {
+std::string encode_job(std::uint32_t index, const robot::Robot& robot, std::int32_t part) {
   core::ByteWriter out;
   out.u32(index);
-  out.u8(reference ? 1 : 0);
+  out.u8(part >= 0 ? 1 : 0);
+  if (part >= 0) out.u32(static_cast<std::uint32_t>(part));
   robot::write_robot(out, robot);
   return out.bytes();
 }
@@ -27,7 +30,11 @@ std::optional<Job> decode_job(std::string_view bytes) {
   job.index = in.u32();
   const std::uint8_t reference = in.u8();
   if (reference > 1) return std::nullopt;
-  job.reference = reference == 1;
+  if (reference == 1) {
+    const std::uint32_t part = in.u32();
+    if (part > static_cast<std::uint32_t>(INT32_MAX)) return std::nullopt;
+    job.part = static_cast<std::int32_t>(part);
+  }
   job.robot = robot::read_robot(in);
   if (!in.ok() || !in.at_end()) return std::nullopt;
   return job;

@@ -1,7 +1,8 @@
 #pragma once
 // What an evaluating process receives and sends back, as bytes: a job is a robot with its
-// place in the batch and which of its episodes to run, a result is that place with the
-// robot's evaluation. Worker processes and MPI ranks speak it alike.
+// place in the batch and what to run (its own evaluation, or one part of its reference
+// evaluation), a result is that place with the evaluation. Worker processes and MPI ranks
+// speak it alike.
 
 #include <cstdint>
 #include <optional>
@@ -14,9 +15,11 @@
 namespace adam::farm {
 
 struct Job {
-  std::uint32_t index = 0;  ///< the robot's place in its batch
+  std::uint32_t index = 0;  ///< the job's place in its batch
   robot::Robot robot;
-  bool reference = false;   ///< the reference conditions (evo::Evaluator::evaluate_reference), not its own
+  /// -1: the robot's own evaluation; k >= 0: part k of its reference evaluation
+  /// (evo::Evaluator::evaluate_reference, evo::EvaluationParts)
+  std::int32_t part = -1;
 };
 
 struct JobResult {
@@ -24,7 +27,7 @@ struct JobResult {
   evo::Evaluation evaluation;
 };
 
-std::string encode_job(std::uint32_t index, const robot::Robot& robot, bool reference = false);
+std::string encode_job(std::uint32_t index, const robot::Robot& robot, std::int32_t part = -1);
 std::string encode_result(std::uint32_t index, const evo::Evaluation& evaluation);
 
 /// nullopt when `bytes` is not exactly one job (or one result)

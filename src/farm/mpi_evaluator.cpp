@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "farm/batch_jobs.h"
 #include "farm/job_codec.h"
 
 namespace adam::farm {
@@ -53,7 +54,8 @@ MpiSession::MpiSession(int* argc, char*** argv) {
 
 MpiSession::~MpiSession() { MPI_Finalize(); }
 
-MpiEvaluator::MpiEvaluator(int size) : m_size(size) {
+MpiEvaluator::MpiEvaluator(int size, std::function<int(const robot::Robot&)> reference_parts)
+    : m_size(size), m_reference_parts(std::move(reference_parts)) {
   if (size < 2) throw std::invalid_argument("MpiEvaluator needs at least 2 ranks");
 }
 
@@ -61,22 +63,27 @@ MpiEvaluator::~MpiEvaluator() {
   for (int r = 1; r < m_size; ++r) send("", r, kStopTag);
 }
 
-std::vector<evo::Evaluation> MpiEvaluator::evaluate(const std::vector<robot::Robot>& robots) { return run(robots, false); }
-
-std::vector<evo::Evaluation> MpiEvaluator::evaluate_reference(const std::vector<robot::Robot>& robots) {
-  return run(robots, true);
+std::vector<evo::Evaluation> MpiEvaluator::evaluate(const std::vector<robot::Robot>& robots) {
+  const BatchJobs batch = BatchJobs::own(robots);
+  return batch.fold(run(batch.jobs()));
 }
 
-std::vector<evo::Evaluation> MpiEvaluator::run(const std::vector<robot::Robot>& robots, bool reference) {
-  std::vector<evo::Evaluation> out(robots.size());
-  // one robot at a time to each idle rank, the next as soon as it answers
+std::vector<evo::Evaluation> MpiEvaluator::evaluate_reference(const std::vector<robot::Robot>& robots) {
+  if (!m_reference_parts) return Evaluator::evaluate_reference(robots);
+  const BatchJobs batch = BatchJobs::reference(robots, m_reference_parts);
+  return batch.fold(run(batch.jobs()));
+}
+
+std::vector<evo::Evaluation> MpiEvaluator::run(const std::vector<std::string>& jobs) {
+  std::vector<evo::Evaluation> out(jobs.size());
+  // one job at a time to each idle rank, the next as soon as it answers
   std::size_t next = 0, pending = 0;
   const auto hand_out = [&](int rank) {
-    send(encode_job(static_cast<std::uint32_t>(next), robots[next], reference), rank, kJobTag);
+    send(jobs[next], rank, kJobTag);
     ++next;
     ++pending;
   };
-  for (int r = 1; r < m_size && next < robots.size(); ++r) hand_out(r);
+  for (int r = 1; r < m_size && next < jobs.size(); ++r) hand_out(r);
   while (pending > 0) {
     int source = 0, tag = 0;
     auto reply = decode_result(receive(MPI_ANY_SOURCE, source, tag));
@@ -84,7 +91,7 @@ std::vector<evo::Evaluation> MpiEvaluator::run(const std::vector<robot::Robot>& 
       throw std::runtime_error("malformed result from MPI rank " + std::to_string(source));
     out[reply->index] = std::move(reply->evaluation);
     --pending;
-    if (next < robots.size()) hand_out(source);
+    if (next < jobs.size()) hand_out(source);
   }
   return out;
 }
@@ -108,7 +115,7 @@ void arm_watchdog(double seconds) {
 }
 }  // namespace
 
-void serve_mpi_rank(const evo::EvaluateOne& fn, const evo::EvaluateOne& reference, double time_limit) {
+void serve_mpi_rank(const evo::EvaluateOne& fn, const evo::EvaluationParts& reference, double time_limit) {
   std::signal(SIGALRM, on_evaluation_timeout);
   for (;;) {
     int source = 0, tag = 0;
@@ -117,7 +124,8 @@ void serve_mpi_rank(const evo::EvaluateOne& fn, const evo::EvaluateOne& referenc
     const auto job = decode_job(bytes);
     if (!job) throw std::runtime_error("malformed job from MPI rank 0");
     arm_watchdog(time_limit);
-    const evo::Evaluation e = evo::evaluate_guarded(job->reference ? reference : fn, job->robot);
+    const auto part = [&](const robot::Robot& r) { return reference.part(r, job->part); };
+    const evo::Evaluation e = job->part < 0 ? evo::evaluate_guarded(fn, job->robot) : evo::evaluate_guarded(part, job->robot);
     arm_watchdog(0.0);
     send(encode_result(job->index, e), 0, kResultTag);
   }

@@ -13,6 +13,7 @@
 // This code lives in libadam_mpi.so (farm/mpi_plugin.h); launched_by_mpi() is in
 // farm/mpi_launcher.h.
 
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -36,10 +37,11 @@ class MpiSession {
 };
 
 /// Rank 0's side, handing robots to ranks 1 … size-1 (size ≥ 2: a single rank has
-/// nobody to hand them to and uses a ProcessPool instead).
+/// nobody to hand them to and uses a ProcessPool instead), and the parts of their
+/// reference evaluations, `reference_parts(robot)` of them, one job each.
 class MpiEvaluator final : public evo::Evaluator {
  public:
-  explicit MpiEvaluator(int size);
+  explicit MpiEvaluator(int size, std::function<int(const robot::Robot&)> reference_parts = {});
   ~MpiEvaluator() override;  ///< tells the worker ranks to stop
   MpiEvaluator(const MpiEvaluator&) = delete;
   MpiEvaluator& operator=(const MpiEvaluator&) = delete;
@@ -48,16 +50,18 @@ class MpiEvaluator final : public evo::Evaluator {
   int workers() const { return m_size - 1; }
 
  private:
-  std::vector<evo::Evaluation> run(const std::vector<robot::Robot>& robots, bool reference);
+  // one evaluation per job, in their order
+  std::vector<evo::Evaluation> run(const std::vector<std::string>& jobs);
 
   int m_size;
+  std::function<int(const robot::Robot&)> m_reference_parts;
 };
 
-/// A worker rank's side: evaluates robots from rank 0 (by `fn`, or by `reference` when the
-/// job asks for the reference conditions) until told to stop. An evaluation
+/// A worker rank's side: evaluates robots from rank 0 (by `fn`, or a part of `reference`
+/// when the job asks for one) until told to stop. An evaluation
 /// that takes longer than `time_limit` s ends this rank with a message (MPI cannot carry
 /// on without it), which stops the job as a dead rank does, its checkpoint intact.
-void serve_mpi_rank(const evo::EvaluateOne& fn, const evo::EvaluateOne& reference, double time_limit);
+void serve_mpi_rank(const evo::EvaluateOne& fn, const evo::EvaluationParts& reference, double time_limit);
 
 /// Rank 0's `text` on every rank (others pass anything), e.g. the settings of a run.
 std::string broadcast_from_root(const std::string& text);

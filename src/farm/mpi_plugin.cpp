@@ -26,7 +26,9 @@ void start(int& rank, int& size) {
 
 void finish() { session().reset(); }
 
-std::unique_ptr<evo::Evaluator> make_evaluator(int size) { return std::make_unique<MpiEvaluator>(size); }
+std::unique_ptr<evo::Evaluator> make_evaluator(int size, std::function<int(const robot::Robot&)> reference_parts) {
+  return std::make_unique<MpiEvaluator>(size, std::move(reference_parts));
+}
 
 MpiPlugin make_table() {
   MpiPlugin t;

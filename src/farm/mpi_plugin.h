@@ -4,6 +4,7 @@
 // command maps Open MPI (nor hwloc, libevent and the rest that come with it).
 
 #include <cstddef>
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -21,10 +22,12 @@ struct MpiPlugin {
   void (*start)(int& rank, int& size) = nullptr;
   /// MPI_Finalize, once everything from make_evaluator is destroyed.
   void (*finish)() = nullptr;
-  /// An MpiEvaluator for rank 0 of `size` ranks (size >= 2).
-  std::unique_ptr<evo::Evaluator> (*make_evaluator)(int size) = nullptr;
+  /// An MpiEvaluator for rank 0 of `size` ranks (size >= 2) and the reference parts'
+  /// count.
+  std::unique_ptr<evo::Evaluator> (*make_evaluator)(int size,
+                                                    std::function<int(const robot::Robot&)> reference_parts) = nullptr;
   /// serve_mpi_rank: a worker rank's loop.
-  void (*serve_rank)(const evo::EvaluateOne& fn, const evo::EvaluateOne& reference, double time_limit) = nullptr;
+  void (*serve_rank)(const evo::EvaluateOne& fn, const evo::EvaluationParts& reference, double time_limit) = nullptr;
   /// broadcast_from_root: rank 0's text on every rank.
   std::string (*broadcast_from_root)(const std::string& text) = nullptr;
 };

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "core/machine.h"
+#include "farm/batch_jobs.h"
 #include "farm/job_codec.h"
 
 namespace adam::farm {
@@ -14,11 +15,12 @@ namespace {
 
 // the worker's side of one job: a robot in, its evaluation out; a job that cannot be read
 // ends the worker, which the caller reports
-std::string serve_robot(const evo::EvaluateOne& fn, const evo::EvaluateOne& reference, std::string_view bytes) {
+std::string serve_robot(const evo::EvaluateOne& fn, const evo::EvaluationParts& reference, std::string_view bytes) {
   const auto job = decode_job(bytes);
   if (!job) ::_exit(3);
-  if (job->reference && !reference) return encode_result(job->index, {0.0, "this pool has no reference conditions"});
-  return encode_result(job->index, evo::evaluate_guarded(job->reference ? reference : fn, job->robot));
+  if (job->part < 0) return encode_result(job->index, evo::evaluate_guarded(fn, job->robot));
+  const auto part = [&](const robot::Robot& r) { return reference.part(r, job->part); };
+  return encode_result(job->index, evo::evaluate_guarded(part, job->robot));
 }
 
 }  // namespace
@@ -27,25 +29,28 @@ PoolOptions pool_options(const evo::Config& config) {
   return {config.workers == 0 ? core::processor_count() : config.workers, config.worker_time_limit};
 }
 
-ProcessPool::ProcessPool(evo::EvaluateOne fn, PoolOptions options, evo::EvaluateOne reference)
-    : m_pool([fn = std::move(fn), reference = std::move(reference)](std::string_view job) {
+ProcessPool::ProcessPool(evo::EvaluateOne fn, PoolOptions options, evo::EvaluationParts reference)
+    : m_reference_parts(reference.count),
+      m_pool([fn = std::move(fn), reference = std::move(reference)](std::string_view job) {
         return serve_robot(fn, reference, job);
       }, options) {}
 
-std::vector<evo::Evaluation> ProcessPool::evaluate(const std::vector<robot::Robot>& robots) { return run(robots, false); }
-
-std::vector<evo::Evaluation> ProcessPool::evaluate_reference(const std::vector<robot::Robot>& robots) {
-  return run(robots, true);
+std::vector<evo::Evaluation> ProcessPool::evaluate(const std::vector<robot::Robot>& robots) {
+  const BatchJobs batch = BatchJobs::own(robots);
+  return batch.fold(run(batch.jobs()));
 }
 
-std::vector<evo::Evaluation> ProcessPool::run(const std::vector<robot::Robot>& robots, bool reference) {
-  std::vector<std::string> jobs;
-  jobs.reserve(robots.size());
-  for (std::size_t i = 0; i < robots.size(); ++i)
-    jobs.push_back(encode_job(static_cast<std::uint32_t>(i), robots[i], reference));
+std::vector<evo::Evaluation> ProcessPool::evaluate_reference(const std::vector<robot::Robot>& robots) {
+  if (!m_reference_parts)
+    return std::vector<evo::Evaluation>(robots.size(), {0.0, "this pool has no reference conditions"});
+  const BatchJobs batch = BatchJobs::reference(robots, m_reference_parts);
+  return batch.fold(run(batch.jobs()));
+}
+
+std::vector<evo::Evaluation> ProcessPool::run(const std::vector<std::string>& jobs) {
   const std::vector<Reply> replies = m_pool.run(jobs);
-  std::vector<evo::Evaluation> out(robots.size());
-  for (std::size_t i = 0; i < robots.size(); ++i) {
+  std::vector<evo::Evaluation> out(jobs.size());
+  for (std::size_t i = 0; i < jobs.size(); ++i) {
     if (!replies[i].failure.empty()) {
       out[i] = {0.0, replies[i].failure};
       continue;

@@ -11,6 +11,8 @@
 // NOTE: thread-safety, as for WorkerPool: create, use and destroy a pool from one thread
 // of a process that runs no other threads at that moment.
 
+#include <functional>
+#include <string>
 #include <vector>
 
 #include "evo/config.h"
@@ -24,9 +26,9 @@ PoolOptions pool_options(const evo::Config& config);
 
 class ProcessPool final : public evo::Evaluator {
  public:
-  /// Starts the workers, which score robots by `fn` and under the reference conditions
-  /// by `reference` (without it such a job fails); throws as WorkerPool does.
-  ProcessPool(evo::EvaluateOne fn, PoolOptions options, evo::EvaluateOne reference = {});
+  /// Starts the workers, which score robots by `fn` and the parts of their reference
+  /// evaluations by `reference` (without it those fail); throws as WorkerPool does.
+  ProcessPool(evo::EvaluateOne fn, PoolOptions options, evo::EvaluationParts reference = {});
 
   std::vector<evo::Evaluation> evaluate(const std::vector<robot::Robot>& robots) override;
   std::vector<evo::Evaluation> evaluate_reference(const std::vector<robot::Robot>& robots) override;
@@ -38,8 +40,10 @@ class ProcessPool final : public evo::Evaluator {
   std::vector<int> worker_pids() const { return m_pool.worker_pids(); }
 
  private:
-  std::vector<evo::Evaluation> run(const std::vector<robot::Robot>& robots, bool reference);
+  // one evaluation per job, in their order
+  std::vector<evo::Evaluation> run(const std::vector<std::string>& jobs);
 
+  std::function<int(const robot::Robot&)> m_reference_parts;
   WorkerPool m_pool;
 };
 

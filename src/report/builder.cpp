@@ -106,7 +106,7 @@ class ReportBuilder {
     const evo::Evaluation own = runs::sim_evaluator(m_f.config.simulation, m_run.config().robust_evaluations)(best.robot);
     double again = own.fitness;
     if (again != best.fitness && m_run.config().verify_top > 0)
-      again = evo::least_of(own, runs::reference_evaluator(m_f.config.simulation)(best.robot)).fitness;
+      again = evo::least_of(own, evo::evaluate_parts(runs::reference_evaluator(m_f.config.simulation), best.robot)).fitness;
     if (again != best.fitness)
       m_notes.push_back({core::Severity::warning, m_f.dir, 0, 0,
                          "robot " + std::to_string(best.id) + " scored again: " + core::format_double(again) +

@@ -95,7 +95,7 @@ int EvaluationFarm::run(const RunConfig& config, const EvaluationWork& work) {
   // a single rank keeps the worker processes, and with them the crash and hang guards
   if (under_mpi()) {
     m_mpi->plugin().broadcast_from_root(kSettings + write_config(config));
-    const auto evaluator = m_mpi->plugin().make_evaluator(m_mpi->size());
+    const auto evaluator = m_mpi->plugin().make_evaluator(m_mpi->size(), reference_evaluator(config.simulation).count);
     return work(*evaluator, m_mpi->size() - 1);  // ranks 1 … size-1 evaluate
   }
   evo::Config pool_config = config.evolution;

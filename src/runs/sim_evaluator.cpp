@@ -29,34 +29,32 @@ std::vector<sim::Condition> robust_conditions(const robot::Robot& robot, int eva
 }
 
 namespace {
-// the least distance over `conditions`, or the first failure, named by its condition
-evo::Evaluation least(const robot::Robot& robot, const sim::Settings& settings,
-                      const std::vector<sim::Condition>& conditions) {
-  evo::Evaluation worst;
-  bool first = true;
-  for (const sim::Condition& c : conditions) {
-    const sim::EpisodeResult r = sim::simulate(robot, settings, c);
-    // a failed episode fails the robot: nothing is less than it
-    if (!r.reason.empty()) {
-      const std::string name = sim::condition_name(c);
-      const std::string where = name == "nominal" ? r.reason : r.reason + " (under " + name + ")";
-      return evo::Evaluation{0.0, where};
-    }
-    if (first || r.fitness < worst.fitness) worst = evo::Evaluation{r.fitness, ""};
-    first = false;
-  }
-  return worst;
+// one episode: its distance, or its failure named by the condition
+evo::Evaluation episode(const robot::Robot& robot, const sim::Settings& settings, const sim::Condition& c) {
+  const sim::EpisodeResult r = sim::simulate(robot, settings, c);
+  if (r.reason.empty()) return {r.fitness, ""};
+  const std::string name = sim::condition_name(c);
+  return {0.0, name == "nominal" ? r.reason : r.reason + " (under " + name + ")"};
 }
 }  // namespace
 
 evo::EvaluateOne sim_evaluator(const sim::Settings& settings, int robust_evaluations) {
   return [settings, robust_evaluations](const robot::Robot& robot) {
-    return least(robot, settings, robust_conditions(robot, robust_evaluations));
+    // a failed episode fails the robot (nothing is less than it), so the rest need not run
+    std::vector<evo::Evaluation> each;
+    for (const sim::Condition& c : robust_conditions(robot, robust_evaluations)) {
+      each.push_back(episode(robot, settings, c));
+      if (!each.back().failure.empty()) break;
+    }
+    return evo::least_of_parts(each);
   };
 }
 
-evo::EvaluateOne reference_evaluator(const sim::Settings& settings) {
-  return [settings](const robot::Robot& robot) { return least(robot, settings, sim::reference_conditions(robot)); };
+evo::EvaluationParts reference_evaluator(const sim::Settings& settings) {
+  return {[](const robot::Robot& robot) { return static_cast<int>(sim::reference_conditions(robot).size()); },
+          [settings](const robot::Robot& robot, int k) {
+            return episode(robot, settings, sim::reference_conditions(robot).at(static_cast<std::size_t>(k)));
+          }};
 }
 
 }  // namespace adam::runs

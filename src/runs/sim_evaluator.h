@@ -27,10 +27,10 @@ std::vector<sim::Condition> robust_conditions(const robot::Robot& robot, int eva
 /// the robot.
 evo::EvaluateOne sim_evaluator(const sim::Settings& settings, int robust_evaluations = 1);
 
-/// The least distance over `adam verify`'s reference conditions
-/// (sim::reference_conditions): what evo::Evaluator::evaluate_reference runs for a robot
-/// of evo::Config::verify_top. An episode that blew up fails the robot, its reason naming
+/// `adam verify`'s reference conditions (sim::reference_conditions) as one part each: what
+/// evo::Evaluator::evaluate_reference runs for a robot of evo::Config::verify_top, the
+/// least distance over them. An episode that blew up fails the robot, its reason naming
 /// the condition.
-evo::EvaluateOne reference_evaluator(const sim::Settings& settings);
+evo::EvaluationParts reference_evaluator(const sim::Settings& settings);
 
 }  // namespace adam::runs

@@ -154,7 +154,7 @@ TEST_F(Evolve, SavedBestReSimulatesToItsLoggedFitness) {
   ASSERT_TRUE(robot.ok());
   const double again =
       evo::least_of(runs::sim_evaluator(config->simulation, config->evolution.robust_evaluations)(robot->robot),
-                    runs::reference_evaluator(config->simulation)(robot->robot))
+                    evo::evaluate_parts(runs::reference_evaluator(config->simulation), robot->robot))
           .fitness;
   EXPECT_EQ(std::memcmp(&again, &logged, sizeof(double)), 0) << again << " vs " << logged;
 }

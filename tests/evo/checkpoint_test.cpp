@@ -189,7 +189,7 @@ TEST(Checkpoint, BodyAgesTravelAndAVersion5CheckpointRankedByFitnessAlone) {
 }
 
 TEST(Checkpoint, VerifyTopAndTheVerifiedCountTravelAndOlderCheckpointsVerifiedNoChild) {
-  FunctionEvaluator eval(analytic_fitness, analytic_fitness);
+  FunctionEvaluator eval(analytic_fitness, one_part(analytic_fitness));
   Config c = small_config(6, 3);
   c.verify_top = 2;
   const GaState now = started(c, 67, eval, 2).state();

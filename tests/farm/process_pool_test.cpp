@@ -12,6 +12,8 @@
 #include <filesystem>
 #include <fstream>
 #include <optional>
+#include <set>
+#include <sstream>
 #include <thread>
 
 #include "core/machine.h"
@@ -283,20 +285,35 @@ TEST(ProcessPool, AnEvolutionIsIdenticalForOneTwoAndThreeWorkers) {
   }
 }
 
-TEST(ProcessPool, ReferenceJobsRunTheReferenceFunctionAndAnEvolutionWithThemIsIdenticalForAnyWorkerCount) {
-  const auto half = [](const robot::Robot& r) {
-    Evaluation e = analytic_fitness(r);
-    if (r.modules.size() % 2 == 0) e.fitness *= 0.5;
-    return e;
-  };
-  const std::vector<robot::Robot> some = robots(6, 3);
-  ProcessPool pool(analytic_fitness, {2, 10.0}, half);
-  const auto own = pool.evaluate(some);
-  const auto reference = pool.evaluate_reference(some);
-  for (std::size_t i = 0; i < some.size(); ++i) {
-    EXPECT_EQ(own[i], analytic_fitness(some[i]));
-    EXPECT_EQ(reference[i], half(some[i]));
+// reference parts whose least and first failure tell the order they were folded in: one
+// to three parts, part k goes 1 - k / 4 of the robot's fitness, and a robot whose root is
+// powered fails in its parts 1 and 2, each naming itself
+EvaluationParts graded_parts() {
+  return {[](const robot::Robot& r) { return 1 + static_cast<int>(r.modules.size() % 3); },
+          [](const robot::Robot& r, int k) {
+            if (k > 0 && r.modules[0].kind == robot::Kind::powered) return Evaluation{0.0, "part " + std::to_string(k)};
+            Evaluation e = analytic_fitness(r);
+            e.fitness *= 1.0 - k / 4.0;
+            return e;
+          }};
+}
+
+TEST(ProcessPool, ReferencePartsAreJobsOfTheirOwnFoldedAsInOneProcessAndARunIsIdenticalForAnyWorkerCount) {
+  const std::vector<robot::Robot> some = robots(12, 3);
+  std::set<std::string> outcomes;
+  for (int workers : {1, 2, 3}) {
+    ProcessPool pool(analytic_fitness, {workers, 10.0}, graded_parts());
+    const auto own = pool.evaluate(some);
+    const auto reference = pool.evaluate_reference(some);
+    for (std::size_t i = 0; i < some.size(); ++i) {
+      EXPECT_EQ(own[i], analytic_fitness(some[i]));
+      EXPECT_EQ(reference[i], evaluate_parts(graded_parts(), some[i])) << workers << " workers, robot " << i;
+      outcomes.insert(reference[i].failure);
+    }
   }
+  // the robots make every case: no failure, and the first of two failures
+  EXPECT_TRUE(outcomes.count("") == 1 && outcomes.count("part 1") == 1) << outcomes.size();
+  EXPECT_EQ(outcomes.count("part 2"), 0u);
   // a pool without them fails such jobs, and says why
   ProcessPool bare(analytic_fitness, {1, 10.0});
   for (const auto& e : bare.evaluate_reference(some)) EXPECT_EQ(e, (Evaluation{0.0, "this pool has no reference conditions"}));
@@ -309,12 +326,38 @@ TEST(ProcessPool, ReferenceJobsRunTheReferenceFunctionAndAnEvolutionWithThemIsId
     while (!evo->finished()) evo->step(e);
     return evo->checkpoint();
   };
-  FunctionEvaluator in_process(analytic_fitness, half);
+  FunctionEvaluator in_process(analytic_fitness, graded_parts());
   const std::string expected = run(in_process);
   for (int workers : {1, 3}) {
-    ProcessPool p(analytic_fitness, {workers, 10.0}, half);
+    ProcessPool p(analytic_fitness, {workers, 10.0}, graded_parts());
     EXPECT_EQ(run(p), expected) << workers << " workers";
   }
+}
+
+std::filesystem::path g_parts_file;  // where part_here writes which process ran it
+
+// a part that takes a while and appends its process id to g_parts_file
+Evaluation part_here(const robot::Robot& r, int) {
+  ::usleep(200000);
+  const std::string line = std::to_string(::getpid()) + "\n";
+  const int fd = ::open(g_parts_file.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
+  if (fd < 0 || ::write(fd, line.data(), line.size()) != static_cast<ssize_t>(line.size())) ::_exit(9);
+  ::close(fd);
+  return analytic_fitness(r);
+}
+
+TEST(ProcessPool, TheReferencePartsOfOneRobotRunInSeveralWorkers) {
+  adam::testing::TempDir tmp;
+  g_parts_file = tmp / "parts";
+  ProcessPool pool(analytic_fitness, {2, 10.0}, {[](const robot::Robot&) { return 4; }, part_here});
+  const robot::Robot robot = robots(1, 11).front();
+  EXPECT_EQ(pool.evaluate_reference({robot}).front(), analytic_fitness(robot));
+  std::istringstream lines(adam::testing::read_file(g_parts_file));
+  std::vector<int> ran;
+  for (int pid = 0; lines >> pid;) ran.push_back(pid);
+  EXPECT_EQ(ran.size(), 4u);
+  const std::set<int> processes(ran.begin(), ran.end());
+  EXPECT_EQ(processes.size(), 2u) << "the four parts of one robot ran in " << processes.size() << " of 2 workers";
 }
 
 TEST(ProcessPool, ARunWithCrashingRobotsGoesOn) {
@@ -358,12 +401,17 @@ TEST(JobCodec, JobsAndResultsReadBackExactlyAndMalformedOnesAreRefused) {
   EXPECT_TRUE(robot::identical(back->robot, robot));
   EXPECT_FALSE(decode_job(std::string_view(job).substr(0, job.size() - 1)).has_value());
   EXPECT_FALSE(decode_job(job + "x").has_value());
-  EXPECT_FALSE(back->reference);
-  const auto reference = decode_job(encode_job(7, robot, true));
+  EXPECT_EQ(back->part, -1);
+  const std::string part = encode_job(7, robot, 5);
+  const auto reference = decode_job(part);
   ASSERT_TRUE(reference.has_value());
-  EXPECT_TRUE(reference->reference);
+  EXPECT_EQ(reference->part, 5);
+  EXPECT_TRUE(robot::identical(reference->robot, robot));
   std::string bad = job;
   bad[4] = 2;  // the flag after the index is 0 or 1
+  EXPECT_FALSE(decode_job(bad).has_value());
+  bad = part;
+  bad[8] = static_cast<char>(0x80);  // a part number beyond what an int holds
   EXPECT_FALSE(decode_job(bad).has_value());
 
   const Evaluation e{0.1 + 0.2, "worker crashed (signal 11)"};

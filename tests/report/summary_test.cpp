@@ -92,7 +92,7 @@ evolution.mutation.grow_rate = 0.0
       auto s = runs::RunSession::start(runs::experiment_run_dir(dir, v, seed), runs::run_config(v, seed), v.name);
       EXPECT_TRUE(s.ok());
       s->set_baselines({{"caterpillar", 0.4, ""}, {"quadruped", 0.2, ""}});
-      evo::FunctionEvaluator evaluator(evo::testing::analytic_fitness, evo::testing::analytic_fitness);
+      evo::FunctionEvaluator evaluator(evo::testing::analytic_fitness, evo::one_part(evo::testing::analytic_fitness));
       while (!s->evolution().finished()) EXPECT_TRUE(s->step(evaluator).ok());
       EXPECT_TRUE(s->finish().ok());
     }

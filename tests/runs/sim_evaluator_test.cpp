@@ -94,7 +94,7 @@ TEST(SimEvaluator, TheReferenceEvaluationIsTheLeastDistanceOfVerifysConditions) 
   ASSERT_EQ(v.conditions.size(), sim::reference_conditions(robot).size());
   double least = v.conditions.front().distance;
   for (const auto& c : v.conditions) least = std::min(least, c.distance);
-  const auto e = reference_evaluator(short_settings())(robot);
+  const auto e = evo::evaluate_parts(reference_evaluator(short_settings()), robot);
   EXPECT_EQ(e.failure, "");
   EXPECT_EQ(e.fitness, least);
 
@@ -104,7 +104,7 @@ TEST(SimEvaluator, TheReferenceEvaluationIsTheLeastDistanceOfVerifysConditions) 
   wild.torque_limit = 100;
   wild.speed_limit = 1000;
   wild.dt = 0.02;
-  const auto failed = reference_evaluator(wild)(example("snake"));
+  const auto failed = evo::evaluate_parts(reference_evaluator(wild), example("snake"));
   EXPECT_EQ(failed.fitness, 0);
   EXPECT_NE(failed.failure.find(" (under "), std::string::npos) << failed.failure;
 }

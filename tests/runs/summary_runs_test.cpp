@@ -24,7 +24,7 @@ void make_run(const std::string& dir, const RunConfig& config, const std::string
               bool verified = false) {
   auto s = RunSession::start(dir, config, name);
   ASSERT_TRUE(s.ok()) << core::format_all(s.diagnostics());
-  evo::FunctionEvaluator evaluator(evo::testing::analytic_fitness, evo::testing::analytic_fitness);
+  evo::FunctionEvaluator evaluator(evo::testing::analytic_fitness, evo::one_part(evo::testing::analytic_fitness));
   s->set_baselines({{"caterpillar", 0.5, ""}, {"quadruped", 0.25, ""}});
   for (int k = 0; k < steps && !s->evolution().finished(); ++k) ASSERT_TRUE(s->step(evaluator).ok());
   if (s->evolution().finished()) {
