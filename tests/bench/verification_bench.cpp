@@ -6,23 +6,18 @@
 
 #include <benchmark/benchmark.h>
 
-#include <fstream>
-#include <sstream>
-
 #include "core/machine.h"
 #include "farm/process_pool.h"
 #include "runs/sim_evaluator.h"
 #include "script/script.h"
+#include "support/files.h"
 
 namespace {
 
 using namespace adam;
 
 robot::Robot example(const std::string& name) {
-  std::ifstream in(std::string(ADAM_SOURCE_DIR) + "/examples/" + name + ".adam");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return script::load(ss.str(), name)->robot;
+  return script::load(testing::read_file(testing::source_path("examples/" + name + ".adam")), name)->robot;
 }
 
 sim::Settings short_episodes() {
