@@ -55,4 +55,9 @@ std::vector<evo::Evaluation> BatchJobs::fold(const std::vector<evo::Evaluation>&
   return out;
 }
 
+evo::Evaluation evaluate_job(const Job& job, const evo::EvaluateOne& fn, const evo::EvaluationParts& reference) {
+  if (job.part < 0) return evo::evaluate_guarded(fn, job.robot);
+  return evo::evaluate_guarded([&](const robot::Robot& r) { return reference.part(r, job.part); }, job.robot);
+}
+
 }  // namespace adam::farm

@@ -34,4 +34,10 @@ class BatchJobs {
   std::vector<std::string> m_failure;  ///< why robot i has no job, or empty
 };
 
+struct Job;
+
+/// A worker's side of one job: the robot's own evaluation by `fn`, or its part by
+/// `reference`, guarded as by evo::evaluate_guarded.
+evo::Evaluation evaluate_job(const Job& job, const evo::EvaluateOne& fn, const evo::EvaluationParts& reference);
+
 }  // namespace adam::farm

@@ -124,8 +124,7 @@ void serve_mpi_rank(const evo::EvaluateOne& fn, const evo::EvaluationParts& refe
     const auto job = decode_job(bytes);
     if (!job) throw std::runtime_error("malformed job from MPI rank 0");
     arm_watchdog(time_limit);
-    const auto part = [&](const robot::Robot& r) { return reference.part(r, job->part); };
-    const evo::Evaluation e = job->part < 0 ? evo::evaluate_guarded(fn, job->robot) : evo::evaluate_guarded(part, job->robot);
+    const evo::Evaluation e = evaluate_job(*job, fn, reference);
     arm_watchdog(0.0);
     send(encode_result(job->index, e), 0, kResultTag);
   }

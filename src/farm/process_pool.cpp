@@ -18,9 +18,7 @@ namespace {
 std::string serve_robot(const evo::EvaluateOne& fn, const evo::EvaluationParts& reference, std::string_view bytes) {
   const auto job = decode_job(bytes);
   if (!job) ::_exit(3);
-  if (job->part < 0) return encode_result(job->index, evo::evaluate_guarded(fn, job->robot));
-  const auto part = [&](const robot::Robot& r) { return reference.part(r, job->part); };
-  return encode_result(job->index, evo::evaluate_guarded(part, job->robot));
+  return encode_result(job->index, evaluate_job(*job, fn, reference));
 }
 
 }  // namespace
