@@ -221,7 +221,7 @@ class Recording final : public Evaluator {
   static Evaluation reference_of(const robot::Robot& r) {
     Evaluation e = analytic_fitness(r);
     if (r.modules.size() % 3 == 0) e.fitness *= 0.25;
-    if (r.modules.size() == 7) e = {0.0, "blew up (under dt/4)"};
+    if (r.modules.size() % 3 == 1) e = {0.0, "blew up (under dt/4)"};
     return e;
   }
   std::vector<Evaluation> evaluate(const std::vector<robot::Robot>& robots) override {
