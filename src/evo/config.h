@@ -27,7 +27,7 @@ struct GeneRanges {
 /// the value's range (angle 180 deg, amplitude max_amplitude, frequency max - min,
 /// phase 360 deg).
 struct MutationConfig {
-  double number_rate = 0.2;        ///< per number: Gaussian noise is added; in [0, 1]
+  double number_rate = 1.0;        ///< per number: Gaussian noise is added; in [0, 1]
   double angle_sigma = 0.03;       ///< in [0, 1]; small: a bent hinge swings its whole limb
   double amplitude_sigma = 0.05;   ///< in [0, 1]
   double frequency_sigma = 0.05;   ///< in [0, 1]
