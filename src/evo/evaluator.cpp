@@ -46,14 +46,19 @@ Evaluation least_of_parts(const std::vector<Evaluation>& parts) {
   return out;
 }
 
-Evaluation evaluate_parts(const EvaluationParts& parts, const robot::Robot& robot) {
-  int count = 0;
-  const Evaluation counted = evaluate_guarded(
+Evaluation count_parts(const std::function<int(const robot::Robot&)>& count, const robot::Robot& robot, int& parts) {
+  parts = 0;
+  return evaluate_guarded(
       [&](const robot::Robot& r) {
-        count = parts.count(r);
+        parts = count(r);
         return Evaluation{};
       },
       robot);
+}
+
+Evaluation evaluate_parts(const EvaluationParts& parts, const robot::Robot& robot) {
+  int count = 0;
+  const Evaluation counted = count_parts(parts.count, robot, count);
   if (!counted.failure.empty()) return counted;
   std::vector<Evaluation> each;
   for (int k = 0; k < count; ++k) {

@@ -39,6 +39,10 @@ EvaluationParts one_part(EvaluateOne fn);
 /// all is a failure.
 Evaluation least_of_parts(const std::vector<Evaluation>& parts);
 
+/// How many parts `robot` has, into `parts`; a `count` that throws is the robot's
+/// failure, returned as evaluate_guarded would (empty when counted).
+Evaluation count_parts(const std::function<int(const robot::Robot&)>& count, const robot::Robot& robot, int& parts);
+
 /// All the parts of `robot` in this process, one after the other, each guarded as by
 /// evaluate_guarded; the first failure ends it, as it decides the result.
 Evaluation evaluate_parts(const EvaluationParts& parts, const robot::Robot& robot);

@@ -25,12 +25,7 @@ BatchJobs BatchJobs::reference(const std::vector<robot::Robot>& robots,
     b.m_first.push_back(b.m_jobs.size());
     int parts = 0;
     // counted here, in the process that hands out the jobs, by the workers' own rule
-    const evo::Evaluation counted = evo::evaluate_guarded(
-        [&](const robot::Robot& r) {
-          parts = count(r);
-          return evo::Evaluation{};
-        },
-        robot);
+    const evo::Evaluation counted = evo::count_parts(count, robot, parts);
     b.m_failure.push_back(counted.failure);
     if (!counted.failure.empty()) continue;
     for (int k = 0; k < parts; ++k) b.m_jobs.push_back(encode_job(static_cast<std::uint32_t>(b.m_jobs.size()), robot, k));

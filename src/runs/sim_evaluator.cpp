@@ -36,25 +36,26 @@ evo::Evaluation episode(const robot::Robot& robot, const sim::Settings& settings
   const std::string name = sim::condition_name(c);
   return {0.0, name == "nominal" ? r.reason : r.reason + " (under " + name + ")"};
 }
+
+// an episode per condition of `conditions_of(robot)`, one part each
+template <class Conditions>
+evo::EvaluationParts episodes(const sim::Settings& settings, Conditions conditions_of) {
+  return {[conditions_of](const robot::Robot& robot) { return static_cast<int>(conditions_of(robot).size()); },
+          [settings, conditions_of](const robot::Robot& robot, int k) {
+            return episode(robot, settings, conditions_of(robot).at(static_cast<std::size_t>(k)));
+          }};
+}
 }  // namespace
 
 evo::EvaluateOne sim_evaluator(const sim::Settings& settings, int robust_evaluations) {
-  return [settings, robust_evaluations](const robot::Robot& robot) {
-    // a failed episode fails the robot (nothing is less than it), so the rest need not run
-    std::vector<evo::Evaluation> each;
-    for (const sim::Condition& c : robust_conditions(robot, robust_evaluations)) {
-      each.push_back(episode(robot, settings, c));
-      if (!each.back().failure.empty()) break;
-    }
-    return evo::least_of_parts(each);
-  };
+  // in one process: a failed episode fails the robot, so the rest need not run
+  const evo::EvaluationParts parts =
+      episodes(settings, [robust_evaluations](const robot::Robot& r) { return robust_conditions(r, robust_evaluations); });
+  return [parts](const robot::Robot& robot) { return evo::evaluate_parts(parts, robot); };
 }
 
 evo::EvaluationParts reference_evaluator(const sim::Settings& settings) {
-  return {[](const robot::Robot& robot) { return static_cast<int>(sim::reference_conditions(robot).size()); },
-          [settings](const robot::Robot& robot, int k) {
-            return episode(robot, settings, sim::reference_conditions(robot).at(static_cast<std::size_t>(k)));
-          }};
+  return episodes(settings, [](const robot::Robot& r) { return sim::reference_conditions(r); });
 }
 
 }  // namespace adam::runs
