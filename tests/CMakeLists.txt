@@ -161,7 +161,7 @@ if(mujoco_FOUND)
   set_target_properties(mujoco::mujoco PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${ADAM_MUJOCO_KEPT}")
   set(ADAM_TEST_LIBS adam_interop adam_app mujoco::mujoco LibXml2::LibXml2 ${OpenCV_LIBS})
   adam_test(interop_tests interop/rigid_bodies_test.cpp interop/servo_test.cpp interop/mjcf_test.cpp
-    interop/urdf_test.cpp interop/formats_test.cpp interop/export_command_test.cpp)
+    interop/urdf_test.cpp interop/formats_test.cpp interop/export_command_test.cpp interop/mujoco_gait_test.cpp)
   target_link_libraries(interop_tests PRIVATE PkgConfig::ODE)
   if(NOT ADAM_SANITIZE AND NOT ADAM_FUZZ)
     # the same gaits in MuJoCo and in Adam (tests/bench/mujoco_crosscheck.sh runs it)

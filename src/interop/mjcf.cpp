@@ -1,6 +1,7 @@
 #include "interop/mjcf.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "interop/detail/xml_writer.h"
 #include "interop/servo.h"
@@ -24,6 +25,15 @@ constexpr int kMinRows = 500;
 constexpr int kMaxContacts = 500;
 constexpr int kMaxRows = 2000;
 constexpr int kRowsPerContact = 4;
+
+// MuJoCo's contacts are springs with a time constant (solref), which its step must
+// resolve; its default, 0.02 s, is a floor that gives way by millimetres under an
+// impact, where Adam's is hard. Gaits that push off on a few contacts at the torque limit
+// went 0.04-0.19 of their distance at Adam's step and MuJoCo's default floor, and 0.9 of
+// it on a floor of 2 ms resolved by a step of a quarter of that (docs/export.md, the
+// convergence study). So the file has that floor and a step that divides Adam's.
+constexpr double kContactTimeConstant = 0.002;  // s
+constexpr double kStepsPerTimeConstant = 4;
 
 std::string quaternion(const core::Mat3& rotation) {
   const Eigen::Quaterniond q(rotation);
@@ -137,6 +147,11 @@ void write_actuators(detail::XmlWriter& w, const BodyTree& tree) {
 
 }  // namespace
 
+double mujoco_step(double dt) {
+  const double longest = kContactTimeConstant / kStepsPerTimeConstant;
+  return dt / std::ceil(dt / longest - 1e-9);
+}
+
 std::string write_mjcf(const BodyTree& tree) {
   const sim::Settings& s = tree.settings;
   // cubes touch each other with self_friction; the ground's priority makes a cube on the
@@ -152,12 +167,13 @@ std::string write_mjcf(const BodyTree& tree) {
   w.comment("robot '" + tree.robot + "' exported by adam at its start pose; see docs/export.md");
   w.open("mujoco", {{"model", tree.robot}});
   w.leaf("compiler", {{"angle", "radian"}, {"inertiafromgeom", "false"}});
-  w.leaf("option", {{"timestep", number(s.dt)}, {"gravity", "0 0 " + number(-s.gravity)}, {"integrator", "implicit"}});
+  w.leaf("option", {{"timestep", number(mujoco_step(s.dt))}, {"gravity", "0 0 " + number(-s.gravity)}, {"integrator", "implicit"}});
   w.leaf("size", {{"nconmax", std::to_string(ncontact)}, {"njmax", std::to_string(nrow)}});
   write_custom(w, tree);
   w.open("default");
   const std::string half = number(s.cube_size / 2);
-  w.leaf("geom", {{"type", "box"}, {"size", half + " " + half + " " + half}, {"condim", "3"}, {"friction", self_friction}});
+  w.leaf("geom", {{"type", "box"}, {"size", half + " " + half + " " + half}, {"condim", "3"}, {"friction", self_friction},
+                  {"solref", number(kContactTimeConstant) + " 1"}});
   w.leaf("joint", {{"type", "hinge"}, {"limited", "true"}, {"range", number(-core::kPi / 2) + " " + number(core::kPi / 2)}});
   w.close();
   w.open("worldbody");

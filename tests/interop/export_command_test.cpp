@@ -67,10 +67,10 @@ TEST_F(Export, NothingToWriteIsBadUsage) {
 }
 
 TEST_F(Export, TheConfigSetsThePhysics) {
-  adam::testing::write_file(tmp / "c.toml", "[simulation]\ndt = 0.005\ngravity = 3.5\nfriction = 0.25\n");
+  adam::testing::write_file(tmp / "c.toml", "[simulation]\ndt = 0.0007\ngravity = 3.5\nfriction = 0.25\n");
   ASSERT_EQ(run_cli({"export", example("star"), "--config", tmp / "c.toml", "--mjcf", tmp / "s.xml"}).code, 0);
   const adam::testing::XmlDocument mjcf(read_file(tmp / "s.xml"));
-  EXPECT_EQ(mjcf.values("/mujoco/option/@timestep"), (std::vector<std::string>{"0.005"}));
+  EXPECT_EQ(mjcf.values("/mujoco/option/@timestep"), (std::vector<std::string>{"0.00035"}));
   EXPECT_EQ(mjcf.values("/mujoco/option/@gravity"), (std::vector<std::string>{"0 0 -3.5"}));
   EXPECT_EQ(mjcf.values("/mujoco/worldbody/geom[@name='ground']/@friction"), (std::vector<std::string>{"0.25 0 0"}));
 }

@@ -141,8 +141,9 @@ void expect_mujoco_agrees(const TestRobot& t, const sim::Settings& s) {
   EXPECT_EQ(numeric(mj, "phases"), (std::vector<double>{s.settle, s.seconds}));
   EXPECT_EQ(numeric(mj, "servo"), (std::vector<double>{servo.kp, servo.kv, servo.force_limit, servo.speed_limit}));
 
-  // the world: the step, gravity, the ground's friction
-  EXPECT_EQ(m->opt.timestep, s.dt);
+  // the world: MuJoCo's step, gravity, the ground's friction; every geom a hard floor's
+  EXPECT_EQ(m->opt.timestep, mujoco_step(s.dt));
+  for (int g = 0; g < m->ngeom; ++g) EXPECT_EQ(m->geom_solref[mjNREF * g], 0.002) << g;
   EXPECT_EQ(m->opt.gravity[2], -s.gravity);
   const int ground = mj.id(mjOBJ_GEOM, "ground");
   ASSERT_GE(ground, 0);
@@ -155,6 +156,22 @@ void expect_mujoco_agrees(const TestRobot& t, const sim::Settings& s) {
     EXPECT_EQ(m->geom_friction[3 * g], s.self_friction) << g;
     EXPECT_EQ(m->geom_priority[g], 0) << g;
   }
+}
+
+// MuJoCo's step resolves the contacts' time constant of 2 ms by four steps at least, and
+// Adam's step is a whole number of them
+TEST(Mjcf, MujocosStepDividesAdamsIntoStepsOfAtMostHalfAMillisecond) {
+  for (const double dt : {0.01, 0.005, 0.003, 0.002, 0.0015, 0.001, 0.0007, 0.0005}) {
+    const double step = mujoco_step(dt);
+    const double n = std::round(dt / step);
+    EXPECT_LE(step, 0.0005 * (1 + 1e-12)) << dt;
+    EXPECT_NEAR(dt / step, n, 1e-9) << dt;
+    if (n > 1) {
+      EXPECT_GT(dt / (n - 1), 0.0005) << dt << ": one step fewer would do";
+    }
+  }
+  EXPECT_EQ(mujoco_step(0.005), 0.0005);
+  EXPECT_EQ(mujoco_step(0.0007), 0.00035);
 }
 
 TEST(Mjcf, MujocoAgreesOnEveryExample) {
@@ -230,7 +247,8 @@ TEST(Mjcf, TheExamplesSettleQuietlyInMujoco) {
     const mjModel* m = mj.model();
     mjData* d = mj.data();
     const ServoActuator servo = servo_actuator(tree.settings);
-    for (int step = 0; step < 100; ++step) {
+    const long steps = std::lround(0.5 / m->opt.timestep);
+    for (long step = 0; step < steps; ++step) {
       for (int a = 0; a < m->nu; ++a) {
         const int j = m->actuator_trnid[2 * a];
         const double angle = d->qpos[m->jnt_qposadr[j]];

@@ -49,6 +49,7 @@ class MujocoModel {
   /// What the loader said: an error, or on success a warning; empty when all is well.
   const std::string& error() const { return m_error; }
   const mjModel* model() const { return m_model; }
+  mjModel* model() { return m_model; }  ///< to change an option or a parameter after compiling
   mjData* data() const { return m_data; }
 
   /// Warnings raised so far: the loader's and the engine's, with mjData's counters.
