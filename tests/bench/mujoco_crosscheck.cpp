@@ -1,21 +1,20 @@
 // Does a gait depend on one engine? Each robot is simulated by Adam (ODE, as `adam
 // simulate` does) and, exported as MJCF, in MuJoCo under Adam's control law: the same
 // oscillators and servo each step, read back from the exported file's custom data, for
-// the same settling and timed phases. Prints one Markdown row per robot with both
-// distances and their ratio.
-// With --speed, each engine also runs every episode five times, one after the other, and the row gets the
-// fastest as a real-time factor (simulated seconds per wall second) and their ratio: the
-// peer benchmark at matched step. Adam's time is its whole episode (the world built from
-// the robot, every step with its controllers and checks); MuJoCo's is mj_makeData and
-// every step with the same control law, but not the parsing and compiling of the MJCF.
-// --random N adds a random valid robot of N modules (a fixed seed per N).
-// MuJoCo runs the file as exported: its own step and a hard floor (docs/export.md). The
-// row also gives the deepest a cube sank into MuJoCo's ground, in mm.
+// the same settling and timed phases. MuJoCo runs the file as exported: its own step and
+// a floor as hard as Adam's (docs/export.md). Prints one Markdown row per robot with both
+// distances, their ratio, the angle between the two headings and the deepest a cube
+// sank into MuJoCo's ground (mm).
 // --mujoco NAME=VALUE changes one of MuJoCo's numbers after loading, to see what a result
 // depends on: step=SECONDS, solref=TIMECONST (every geom's, damping ratio 1; MuJoCo's own
 // default is 0.02), cone=elliptic|pyramidal, impratio=R, noslip=ITERATIONS.
-// With --speed MuJoCo is timed at Adam's step (and MuJoCo's default floor, which that
-// step can resolve), not the file's.
+// With --speed, each engine also runs every episode five times, one after the other, and
+// the row gets the fastest as a real-time factor (simulated seconds per wall second) and
+// their ratio. Adam's time is its whole episode (the world built from the robot, every
+// step with its controllers and checks); MuJoCo's is mj_makeData and every step with the
+// same control law, but not the parsing and compiling of the MJCF, at the settings that
+// gave its distance (`--mujoco step=0.005 --mujoco solref=0.02`: at Adam's default step).
+// --random N adds a random valid robot of N modules (a fixed seed per N).
 //   bench_mujoco_crosscheck [--config C.toml] [--speed] [--random N]... [--mujoco NAME=VALUE]... [ROBOT.adam...]
 
 #include <mujoco/mujoco.h>
@@ -143,10 +142,6 @@ int main(int argc, char** argv) {
   std::printf("| robot | modules | Adam (ODE) m | MuJoCo m | MuJoCo / Adam | heading difference | MuJoCo's deepest sink mm |%s notes |\n",
               speed ? " Adam x real time | MuJoCo x real time | Adam / MuJoCo speed |" : "");
   std::printf("|---|---|---|---|---|---|---|%s---|\n", speed ? "---|---|---|" : "");
-  // timed at Adam's step, on the floor MuJoCo resolves there (its default)
-  std::vector<MujocoOverride> matched = g_overrides;
-  matched.push_back({"step", settings.dt});
-  matched.push_back({"solref", 0.02});
   int failures = 0;
   std::vector<Subject> subjects;
   for (const auto& file : robots) {
@@ -176,12 +171,12 @@ int main(int argc, char** argv) {
     std::string notes;
     const testing::MujocoGait mj = run_mujoco(*xml, g_overrides, notes);
     std::string ignored;
-    double mj_seconds = speed ? run_mujoco(*xml, matched, ignored).seconds : 0.0;
+    double mj_seconds = mj.seconds;
     for (int k = 1; speed && k < kTimedRepeats; ++k) {
       start = Clock::now();
       (void)sim::simulate(subject.robot, settings);
       adam_seconds = std::min(adam_seconds, since(start));
-      mj_seconds = std::min(mj_seconds, run_mujoco(*xml, matched, ignored).seconds);
+      mj_seconds = std::min(mj_seconds, run_mujoco(*xml, g_overrides, ignored).seconds);
     }
     if (adam.stop != sim::Stop::completed) notes += "Adam stopped: " + adam.reason;
     const double ax = adam.final_com.x() - adam.start_com.x();
