@@ -7,7 +7,8 @@
 // sank into MuJoCo's ground (mm).
 // --mujoco NAME=VALUE changes one of MuJoCo's numbers after loading, to see what a result
 // depends on: step=SECONDS, solref=TIMECONST (every geom's, damping ratio 1; MuJoCo's own
-// default is 0.02), cone=elliptic|pyramidal, impratio=R, noslip=ITERATIONS.
+// default is 0.02), limit=TIMECONST (the same for every joint's limits), cone=elliptic|pyramidal,
+// impratio=R, noslip=ITERATIONS.
 // With --speed, each engine also runs every episode five times, one after the other, and
 // the row gets the fastest as a real-time factor (simulated seconds per wall second) and
 // their ratio. Adam's time is its whole episode (the world built from the robot, every
@@ -61,7 +62,7 @@ bool parse_override(const std::string& text) {
   if (o.name == "cone") {
     if (value != "elliptic" && value != "pyramidal") return false;
     o.value = value == "elliptic" ? mjCONE_ELLIPTIC : mjCONE_PYRAMIDAL;
-  } else if (o.name == "impratio" || o.name == "noslip" || o.name == "solref" || o.name == "step") {
+  } else if (o.name == "impratio" || o.name == "noslip" || o.name == "solref" || o.name == "step" || o.name == "limit") {
     char* end = nullptr;
     o.value = std::strtod(value.c_str(), &end);
     if (end == value.c_str() || *end != 0 || !(o.value > 0)) return false;
@@ -78,6 +79,11 @@ void apply_overrides(mjModel* m, const std::vector<MujocoOverride>& overrides) {
     else if (o.name == "impratio") m->opt.impratio = o.value;
     else if (o.name == "noslip") m->opt.noslip_iterations = static_cast<int>(o.value);
     else if (o.name == "step") m->opt.timestep = o.value;
+    else if (o.name == "limit")
+      for (int j = 0; j < m->njnt; ++j) {
+        m->jnt_solref[mjNREF * j] = o.value;
+        m->jnt_solref[mjNREF * j + 1] = 1.0;
+      }
     else if (o.name == "solref")
       for (int g = 0; g < m->ngeom; ++g) {
         m->geom_solref[mjNREF * g] = o.value;
@@ -123,7 +129,7 @@ int main(int argc, char** argv) {
     else if (a == "--speed") speed = true;
     else if (a == "--mujoco" && i + 1 < argc) {
       if (!parse_override(argv[++i])) {
-        std::fprintf(stderr, "bench_mujoco_crosscheck: --mujoco %s: not one of step=S, solref=T, cone=elliptic|pyramidal, impratio=R, noslip=N\n", argv[i]);
+        std::fprintf(stderr, "bench_mujoco_crosscheck: --mujoco %s: not one of step=S, solref=T, limit=T, cone=elliptic|pyramidal, impratio=R, noslip=N\n", argv[i]);
         return 2;
       }
     }
