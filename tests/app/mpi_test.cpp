@@ -53,11 +53,12 @@ TEST_F(Mpi, ASingleRankKeepsTheWorkerProcessesAndTheirCrashGuard) {
 }
 
 TEST_F(Mpi, ADeadRankStopsTheRunWithItsCheckpointIntact) {
-  // every robot of 10 modules crashes the rank that evaluates it; with this seed the first
-  // one comes in iteration 4, after some checkpoints
+  // the 24th evaluation of a rank crashes it, whatever the robot: past the first iteration
+  // even if one rank made them all (the baselines and the first population are 12, each
+  // iteration 10), and before the end (72 over two ranks)
   const std::string dir = tmp / "dies";
   auto env = kMpiEnv;
-  env.push_back("ADAM_TEST_FAULT=crash:10");
+  env.push_back("ADAM_TEST_FAULT=crash-after:24");
   const int code = run_mpirun(3, {"evolve", tmp / "tiny.toml", "--out", dir, "--quiet", "--no-report"}, tmp / "dies.log", env, ADAM_FAULTY_BINARY);
   EXPECT_NE(code, 0);
   const std::string log = read_file(tmp / "dies.log");
@@ -78,7 +79,7 @@ TEST_F(Mpi, ARankThatHangsStopsTheRunInsteadOfWaitingForever) {
   write_file(tmp / "limited.toml", cfg);
   const std::string dir = tmp / "hangs";
   auto env = kMpiEnv;
-  env.push_back("ADAM_TEST_FAULT=hang:10");  // first met in iteration 4, as in the test above
+  env.push_back("ADAM_TEST_FAULT=hang-after:24");  // after some checkpoints, as in the test above
   const int code = run_mpirun(3, {"evolve", tmp / "limited.toml", "--out", dir, "--quiet", "--no-report"}, tmp / "hangs.log", env, ADAM_FAULTY_BINARY);
   EXPECT_NE(code, 0);
   const std::string log = read_file(tmp / "hangs.log");
