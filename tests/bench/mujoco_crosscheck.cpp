@@ -24,6 +24,8 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -51,26 +53,23 @@ struct MujocoOverride {
   std::string name;
   double value = 0.0;
 };
-std::vector<MujocoOverride> g_overrides;
-
-// false for a name it does not know
-bool parse_override(const std::string& text) {
+// empty for a name it does not know or a value it cannot take
+std::optional<MujocoOverride> parse_override(const std::string& text) {
   const auto eq = text.find('=');
-  if (eq == std::string::npos) return false;
+  if (eq == std::string::npos) return std::nullopt;
   MujocoOverride o{text.substr(0, eq), 0.0};
   const std::string value = text.substr(eq + 1);
   if (o.name == "cone") {
-    if (value != "elliptic" && value != "pyramidal") return false;
+    if (value != "elliptic" && value != "pyramidal") return std::nullopt;
     o.value = value == "elliptic" ? mjCONE_ELLIPTIC : mjCONE_PYRAMIDAL;
   } else if (o.name == "impratio" || o.name == "noslip" || o.name == "solref" || o.name == "step" || o.name == "limit") {
     char* end = nullptr;
     o.value = std::strtod(value.c_str(), &end);
-    if (end == value.c_str() || *end != 0 || !(o.value > 0)) return false;
+    if (end == value.c_str() || *end != 0 || !(o.value > 0)) return std::nullopt;
   } else {
-    return false;
+    return std::nullopt;
   }
-  g_overrides.push_back(o);
-  return true;
+  return o;
 }
 
 void apply_overrides(mjModel* m, const std::vector<MujocoOverride>& overrides) {
@@ -122,18 +121,22 @@ int main(int argc, char** argv) {
   std::vector<std::string> robots;
   std::vector<int> random_sizes;
   bool speed = false;
+  std::vector<MujocoOverride> overrides;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--config" && i + 1 < argc) config_path = argv[++i];
     else if (a == "--random" && i + 1 < argc) random_sizes.push_back(std::atoi(argv[++i]));
     else if (a == "--speed") speed = true;
     else if (a == "--mujoco" && i + 1 < argc) {
-      if (!parse_override(argv[++i])) {
+      const auto o = parse_override(argv[++i]);
+      if (!o) {
         std::fprintf(stderr, "bench_mujoco_crosscheck: --mujoco %s: not one of step=S, solref=T, limit=T, cone=elliptic|pyramidal, impratio=R, noslip=N\n", argv[i]);
         return 2;
       }
+      overrides.push_back(*o);
+    } else {
+      robots.push_back(a);
     }
-    else robots.push_back(a);
   }
   if (robots.empty() && random_sizes.empty()) {
     std::fprintf(stderr, "usage: bench_mujoco_crosscheck [--config C.toml] [--speed] [--random N]... [--mujoco NAME=VALUE]... [ROBOT.adam...]\n");
@@ -175,14 +178,14 @@ int main(int argc, char** argv) {
     const sim::EpisodeResult adam = sim::simulate(subject.robot, settings);
     double adam_seconds = since(start);
     std::string notes;
-    const testing::MujocoGait mj = run_mujoco(*xml, g_overrides, notes);
+    const testing::MujocoGait mj = run_mujoco(*xml, overrides, notes);
     std::string ignored;
     double mj_seconds = mj.seconds;
     for (int k = 1; speed && k < kTimedRepeats; ++k) {
       start = Clock::now();
       (void)sim::simulate(subject.robot, settings);
       adam_seconds = std::min(adam_seconds, since(start));
-      mj_seconds = std::min(mj_seconds, run_mujoco(*xml, g_overrides, ignored).seconds);
+      mj_seconds = std::min(mj_seconds, run_mujoco(*xml, overrides, ignored).seconds);
     }
     if (adam.stop != sim::Stop::completed) notes += "Adam stopped: " + adam.reason;
     const double ax = adam.final_com.x() - adam.start_com.x();
