@@ -41,6 +41,10 @@ const std::vector<ConfigField>& config_fields() {
        nullptr, ADAM_REAL(mutation.frequency_sigma)},
       {"mutation.phase_sigma", "", "noise on phases, as a fraction of 360 deg", 0, 1, false, false, nullptr, nullptr,
        ADAM_REAL(mutation.phase_sigma)},
+      {"mutation.smallest_scale", "",
+       "per child: the sigmas are scaled by one factor drawn log-uniformly between this and 1, so that some "
+       "children take the small steps that tune a gait; 1: every child at the full sigmas",
+       0, 1, false, true, nullptr, nullptr, ADAM_REAL(mutation.smallest_scale)},
       {"mutation.parent_face_rate", "", "per module: moved to another face of its parent", 0, 1, false, false, nullptr,
        nullptr, ADAM_REAL(mutation.parent_face_rate)},
       {"mutation.child_face_rate", "", "per module: attached by another of its faces", 0, 1, false, false, nullptr,

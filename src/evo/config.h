@@ -32,6 +32,10 @@ struct MutationConfig {
   double amplitude_sigma = 0.05;   ///< in [0, 1]
   double frequency_sigma = 0.05;   ///< in [0, 1]
   double phase_sigma = 0.05;       ///< in [0, 1]
+  /// per child: every sigma is scaled by one factor drawn log-uniformly from
+  /// [smallest_scale, 1], so that some children take the small steps that tune a gait
+  /// near its optimum; 1: every child at the full sigmas (nothing is drawn); in (0, 1]
+  double smallest_scale = 1.0;
   double parent_face_rate = 0.02;  ///< per non-root module: moved to another free face of its parent; in [0, 1]
   double child_face_rate = 0.02;   ///< per non-root module: attached by another of its free faces; in [0, 1]
   double orient_rate = 0.02;       ///< per non-root module: another orient; in [0, 1]

@@ -140,9 +140,9 @@ TEST(Checkpoint, TheContextTravelsAndAVersion2CheckpointStillReads) {
   old.context.clear();
   // without the empty context (4 bytes), robust_evaluations (4), one_frequency (4),
   // protect_new_bodies (4), the four members' body_born (4 each), verify_top (4) and each
-  // log row's verified (4 each)
+  // log row's verified (4 each) and smallest_scale (8)
   const auto read =
-      decode_checkpoint(as_older(encode_checkpoint(old), 36 + 4 * old.log.size(), kCheckpointVersionWithoutContext));
+      decode_checkpoint(as_older(encode_checkpoint(old), 44 + 4 * old.log.size(), kCheckpointVersionWithoutContext));
   ASSERT_TRUE(read.ok()) << core::format_all(read.diagnostics());
   EXPECT_TRUE(read->context.empty());
   EXPECT_EQ(read->config.robust_evaluations, 1);  // what a run of that version evaluated with
@@ -158,7 +158,7 @@ TEST(Checkpoint, AVersion4CheckpointDrewAFrequencyPerModule) {
   c.genes.one_frequency = 1;
   const GaState now = started(c, 53, eval, 1).state();
   const auto read =
-      decode_checkpoint(as_older(encode_checkpoint(now), 28 + 4 * now.log.size(), kCheckpointVersionWithoutOneFrequency));
+      decode_checkpoint(as_older(encode_checkpoint(now), 36 + 4 * now.log.size(), kCheckpointVersionWithoutOneFrequency));
   ASSERT_TRUE(read.ok()) << core::format_all(read.diagnostics());
   EXPECT_EQ(read->config.genes.one_frequency, 0);
   EXPECT_EQ(read->config.robust_evaluations, 3);
@@ -178,10 +178,10 @@ TEST(Checkpoint, BodyAgesTravelAndAVersion5CheckpointRankedByFitnessAlone) {
   EXPECT_EQ(back->population, now.population);
   EXPECT_EQ(back->config.protect_new_bodies, 1);
 
-  // without protect_new_bodies (4 bytes), the 20 body_born (4 each), verify_top (4) and the
-  // log rows' verified (4 each)
+  // without protect_new_bodies (4 bytes), the 20 body_born (4 each), verify_top (4), the log
+  // rows' verified (4 each) and smallest_scale (8)
   const auto read =
-      decode_checkpoint(as_older(encode_checkpoint(now), 88 + 4 * now.log.size(), kCheckpointVersionWithoutProtection));
+      decode_checkpoint(as_older(encode_checkpoint(now), 96 + 4 * now.log.size(), kCheckpointVersionWithoutProtection));
   ASSERT_TRUE(read.ok()) << core::format_all(read.diagnostics());
   EXPECT_EQ(read->config.protect_new_bodies, 0);
   EXPECT_EQ(read->config.genes.one_frequency, now.config.genes.one_frequency);
@@ -200,9 +200,9 @@ TEST(Checkpoint, VerifyTopAndTheVerifiedCountTravelAndOlderCheckpointsVerifiedNo
   // some child was verified, and the count travels with the log
   ASSERT_TRUE(std::any_of(now.log.begin(), now.log.end(), [](const LogRow& r) { return r.verified > 0; }));
   EXPECT_EQ(back->log, now.log);
-  // without verify_top (4 bytes) and the log rows' verified (4 each)
+  // without verify_top (4 bytes), the log rows' verified (4 each) and smallest_scale (8)
   const auto read =
-      decode_checkpoint(as_older(encode_checkpoint(now), 4 + 4 * now.log.size(), kCheckpointVersionWithoutVerifyTop));
+      decode_checkpoint(as_older(encode_checkpoint(now), 12 + 4 * now.log.size(), kCheckpointVersionWithoutVerifyTop));
   ASSERT_TRUE(read.ok()) << core::format_all(read.diagnostics());
   EXPECT_EQ(read->config.verify_top, 0);
   EXPECT_EQ(read->config.protect_new_bodies, now.config.protect_new_bodies);
@@ -210,10 +210,26 @@ TEST(Checkpoint, VerifyTopAndTheVerifiedCountTravelAndOlderCheckpointsVerifiedNo
   for (const auto& row : read->log) EXPECT_EQ(row.verified, 0);
   // a version 7 checkpoint had verify_top but no count of verified children
   const auto seven =
-      decode_checkpoint(as_older(encode_checkpoint(now), 4 * now.log.size(), kCheckpointVersionWithoutVerified));
+      decode_checkpoint(as_older(encode_checkpoint(now), 8 + 4 * now.log.size(), kCheckpointVersionWithoutVerified));
   ASSERT_TRUE(seven.ok()) << core::format_all(seven.diagnostics());
   EXPECT_EQ(seven->config.verify_top, 2);
   for (const auto& row : seven->log) EXPECT_EQ(row.verified, 0);
+}
+
+TEST(Checkpoint, SmallestScaleTravelsAndAVersion8CheckpointMutatedAtTheFullSigmas) {
+  FunctionEvaluator eval(analytic_fitness);
+  Config c = small_config(6, 3);
+  c.mutation.smallest_scale = 0.1;
+  const GaState now = started(c, 68, eval, 2).state();
+  const auto back = decode_checkpoint(encode_checkpoint(now));
+  ASSERT_TRUE(back.ok()) << core::format_all(back.diagnostics());
+  EXPECT_EQ(back->config.mutation.smallest_scale, 0.1);
+  EXPECT_TRUE(*back == now);
+  // without smallest_scale (8 bytes)
+  const auto eight = decode_checkpoint(as_older(encode_checkpoint(now), 8, kCheckpointVersionWithoutSmallestScale));
+  ASSERT_TRUE(eight.ok()) << core::format_all(eight.diagnostics());
+  EXPECT_EQ(eight->config.mutation.smallest_scale, 1.0);
+  EXPECT_EQ(eight->log, now.log);
 }
 
 TEST(Checkpoint, AConsistentlyForgedStateIsStillChecked) {
@@ -239,7 +255,18 @@ TEST(Checkpoint, EveryConfigFieldSurvives) {
   c.population = 7;
   c.iterations = 9;
   c.crossover_rate = 0.25;
-  c.mutation = {0.5, 0.11, 0.12, 0.13, 0.14, 0.21, 0.22, 0.23, 0.24, 0.31, 0.32};
+  c.mutation = {.number_rate = 0.5,
+                .angle_sigma = 0.11,
+                .amplitude_sigma = 0.12,
+                .frequency_sigma = 0.13,
+                .phase_sigma = 0.14,
+                .smallest_scale = 0.15,
+                .parent_face_rate = 0.21,
+                .child_face_rate = 0.22,
+                .orient_rate = 0.23,
+                .kind_rate = 0.24,
+                .delete_rate = 0.31,
+                .grow_rate = 0.32};
   c.genes = {45, 0.75, 1.5, 1};
   c.min_random_modules = 3;
   c.max_random_modules = 5;

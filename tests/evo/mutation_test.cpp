@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "evo/random_robot.h"
 #include "evo_test_util.h"
@@ -210,6 +212,54 @@ TEST(Mutation, DefaultRatesSometimesBreakValidityAndTheLimit) {
     invalid += !valid_under(r, c);
   }
   EXPECT_GT(invalid, 10);
+}
+
+// the step a mutation took on the phases of `before`, as a multiple of phase_sigma: the
+// RMS of the phase changes (each wrapped into [-180, 180)) over sigma * 360 deg
+double phase_step(const robot::Robot& before, const robot::Robot& after, double sigma) {
+  double sum2 = 0;
+  int n = 0;
+  for (std::size_t i = 0; i < before.modules.size(); ++i) {
+    if (before.modules[i].kind != robot::Kind::powered) continue;
+    const double d = std::fmod(after.modules[i].phase - before.modules[i].phase + 540.0, 360.0) - 180.0;
+    sum2 += d * d;
+    ++n;
+  }
+  return std::sqrt(sum2 / n) / (sigma * 360.0);
+}
+
+// the steps of `children` mutations of one robot of 20 powered modules, sorted
+std::vector<double> phase_steps(double smallest_scale, int children) {
+  Config c = quiet();
+  c.mutation.number_rate = 1;
+  c.mutation.smallest_scale = smallest_scale;
+  c.min_random_modules = c.max_random_modules = c.max_modules = 20;
+  core::Rng rng(9);
+  robot::Robot r = random_robot(rng, c);
+  for (auto& m : r.modules) {
+    m.kind = robot::Kind::powered;
+    randomize_control(m, rng, c.genes);
+  }
+  std::vector<double> steps;
+  for (int k = 0; k < children; ++k) {
+    robot::Robot child = r;
+    mutate(child, rng, c);
+    steps.push_back(phase_step(r, child, c.mutation.phase_sigma));
+  }
+  std::sort(steps.begin(), steps.end());
+  return steps;
+}
+
+TEST(Mutation, EachChildScalesItsSigmasByOneLogUniformFactor) {
+  // log-uniform in [0.1, 1]: a median of sqrt(0.1) = 0.32, a tenth under 0.1^0.9 = 0.13
+  const std::vector<double> spread = phase_steps(0.1, 400);
+  EXPECT_NEAR(spread[200], 0.316, 0.07);
+  EXPECT_LT(spread[40], 0.2);
+  EXPECT_GT(spread[360], 0.6);
+  // at 1 every child steps at the full sigmas (20 phases estimate it within about 16 %)
+  const std::vector<double> full = phase_steps(1.0, 400);
+  EXPECT_NEAR(full[200], 1.0, 0.1);
+  EXPECT_GT(full[40], 0.7);
 }
 
 }  // namespace

@@ -49,8 +49,9 @@ TEST(Placement, GraftsAndGrowthsFindAPlaceThatFits) {
   Config c;
   const auto robots = crowded(c, 300);
   Config grow = c;
-  grow.mutation = {0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1};
-  ASSERT_EQ(grow.mutation.grow_rate, 1);
+  MutationConfig& m = grow.mutation;  // growth alone
+  m.number_rate = m.parent_face_rate = m.child_face_rate = m.orient_rate = m.kind_rate = m.delete_rate = 0;
+  m.grow_rate = 1;
   core::Rng rng(32);
   int bad_grafts = 0, bad_growths = 0;
   for (std::size_t i = 0; i < robots.size(); ++i) {
@@ -68,7 +69,13 @@ TEST(Placement, AttachmentChangesFindAPlaceThatFits) {
   Config c;
   const auto robots = crowded(c, 300);
   Config faces = c;
-  faces.mutation = {0, 0, 0, 0, 0, 0.1, 0.1, 0.1, 0, 0, 0};
+  faces.mutation = {.number_rate = 0,
+                    .parent_face_rate = 0.1,
+                    .child_face_rate = 0.1,
+                    .orient_rate = 0.1,
+                    .kind_rate = 0,
+                    .delete_rate = 0,
+                    .grow_rate = 0};
   core::Rng rng(33);
   int bad = 0, changed = 0;
   for (auto r : robots) {

@@ -228,6 +228,7 @@ std::string encode_checkpoint(const GaState& s) {
   for (const auto& ind : s.population) payload.i32(ind.body_born);
   payload.i32(s.config.verify_top);
   for (const auto& row : s.log) payload.i32(row.verified);
+  payload.f64(s.config.mutation.smallest_scale);
 
   core::ByteWriter out;
   out.raw(kMagic);
@@ -284,7 +285,8 @@ core::Result<GaState> decode_checkpoint(std::string_view bytes, const std::strin
   s.config.protect_new_bodies = aged ? in.i32() : 0;
   for (auto& ind : s.population) ind.body_born = aged ? in.i32() : ind.born;
   s.config.verify_top = version >= kCheckpointVersionWithoutVerified ? in.i32() : 0;
-  for (auto& row : s.log) row.verified = version >= kCheckpointVersion ? in.i32() : 0;
+  for (auto& row : s.log) row.verified = version >= kCheckpointVersionWithoutSmallestScale ? in.i32() : 0;
+  s.config.mutation.smallest_scale = version >= kCheckpointVersion ? in.f64() : 1.0;
   if (!in.ok() || !in.at_end()) return refuse("its contents are malformed");
   const core::Diagnostics config_problems = validate(s.config);
   if (!config_problems.empty()) return refuse("its config is invalid: " + config_problems.front().message);

@@ -108,20 +108,23 @@ void mutate_numbers(robot::Robot& robot, std::optional<double> before, core::Rng
                     MutationCounts& counts) {
   const MutationConfig& m = config.mutation;
   const GeneRanges& g = config.genes;
+  // one factor for all of the child's numbers, log-uniform so that each tenfold of step
+  // size is as likely as the next; at 1 nothing is drawn and the stream is as it was
+  const double scale = m.smallest_scale < 1.0 ? std::pow(m.smallest_scale, rng.uniform()) : 1.0;
   const auto apply = [&](double& value, double next) {
     if (next != value) ++counts.numbers;
     value = next;
   };
   for (auto& mod : robot.modules) {
     if (rng.chance(m.number_rate))
-      apply(mod.angle, perturb_clamped(mod.angle, -robot::kMaxAngle, robot::kMaxAngle, m.angle_sigma, rng));
+      apply(mod.angle, perturb_clamped(mod.angle, -robot::kMaxAngle, robot::kMaxAngle, scale * m.angle_sigma, rng));
     if (mod.kind != robot::Kind::powered) continue;
     if (rng.chance(m.number_rate))
-      apply(mod.amplitude, perturb_clamped(mod.amplitude, 0.0, g.max_amplitude, m.amplitude_sigma, rng));
+      apply(mod.amplitude, perturb_clamped(mod.amplitude, 0.0, g.max_amplitude, scale * m.amplitude_sigma, rng));
     if (!g.one_frequency && rng.chance(m.number_rate))
       apply(mod.frequency,
-            perturb_clamped(mod.frequency, g.min_frequency, g.max_frequency, m.frequency_sigma, rng));
-    if (rng.chance(m.number_rate)) apply(mod.phase, perturb_phase(mod.phase, m.phase_sigma, rng));
+            perturb_clamped(mod.frequency, g.min_frequency, g.max_frequency, scale * m.frequency_sigma, rng));
+    if (rng.chance(m.number_rate)) apply(mod.phase, perturb_phase(mod.phase, scale * m.phase_sigma, rng));
   }
   if (!g.one_frequency) return;
   // one draw moves the robot's frequency; a module powered or grown just now, or
@@ -129,7 +132,7 @@ void mutate_numbers(robot::Robot& robot, std::optional<double> before, core::Rng
   std::optional<double> hz = before ? before : first_frequency(robot);
   if (!hz) return;
   if (rng.chance(m.number_rate)) {
-    const double next = perturb_clamped(*hz, g.min_frequency, g.max_frequency, m.frequency_sigma, rng);
+    const double next = perturb_clamped(*hz, g.min_frequency, g.max_frequency, scale * m.frequency_sigma, rng);
     if (next != *hz) ++counts.numbers;
     hz = next;
   }
