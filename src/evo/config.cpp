@@ -75,7 +75,7 @@ const std::vector<ConfigField>& config_fields() {
        0, 1, true, false, nullptr, nullptr, ADAM_WHOLE(protect_new_bodies)},
       {"robust_evaluations", "", "episodes per robot: the nominal one and the rest under a perturbed heading and friction, the first of them under ODE's exact solver (for robots of at most 12 bodies), the others under another solver seed; the fitness is the least distance",
        1, 16, true, false, nullptr, nullptr, ADAM_WHOLE(robust_evaluations)},
-      {"verify_top", "", "a child that would rank among this many best of the population and its batch also runs adam verify's conditions, and its fitness is the least distance of all its episodes; 0: none does",
+      {"verify_top", "", "a child that would rank among this many best of the population and its batch, or a member that climbs among them, also runs adam verify's conditions, and its fitness is the least distance of all its episodes; 0: none does",
        0, 10000, true, false, nullptr, nullptr, ADAM_WHOLE(verify_top)},
       {"workers", "", "evaluation processes; 0 = one per core (results do not depend on it)", 0, 256, true, false,
        nullptr, nullptr, ADAM_WHOLE(workers)},

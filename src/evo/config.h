@@ -62,7 +62,8 @@ struct Config {
   /// so a new body is not outranked by older, better tuned ones; 0: by fitness alone
   int protect_new_bodies = 1;
   /// a child that would rank among the verify_top best of the population and its own
-  /// batch also runs the reference conditions of `adam verify`
+  /// batch, or a member that climbs among them, also runs the reference conditions of
+  /// `adam verify`
   /// (Evaluator::evaluate_reference), and its fitness is the least distance of all its
   /// episodes; 0: no child does; in [0, 10000]
   int verify_top = 10;

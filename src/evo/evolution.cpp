@@ -46,11 +46,11 @@ void verify(Evaluator& evaluator, const std::vector<robot::Robot>& robots, const
 // the batch together, by the fitness known so far, round after round (a verified child
 // may fall back and let another in) until none of those is left unverified. Members rank
 // ahead of children they tie with, children in batch order; one that went nowhere has
-// nothing to verify. Returns how many children it verified.
-int verify_best(Evaluator& evaluator, const std::vector<Individual>& members, int top,
-                const std::vector<robot::Robot>& robots, std::vector<Evaluation>& results) {
+// nothing to verify. Returns which children it verified.
+std::vector<bool> verify_best(Evaluator& evaluator, const std::vector<Individual>& members, int top,
+                              const std::vector<robot::Robot>& robots, std::vector<Evaluation>& results) {
   std::vector<bool> verified(results.size(), false);
-  int count = 0;
+  if (top <= 0) return verified;
   for (;;) {
     std::vector<std::pair<double, std::ptrdiff_t>> ranked;  // fitness, child index or -1
     for (const auto& m : members) ranked.emplace_back(m.fitness, -1);
@@ -63,19 +63,61 @@ int verify_best(Evaluator& evaluator, const std::vector<Individual>& members, in
       if (child >= 0 && !verified[static_cast<std::size_t>(child)] && fitness > 0)
         which.push_back(static_cast<std::size_t>(child));
     }
-    if (which.empty()) return count;
+    if (which.empty()) return verified;
     std::sort(which.begin(), which.end());
     verify(evaluator, robots, which, results);
     for (const std::size_t i : which) verified[i] = true;
-    count += static_cast<int>(which.size());
   }
 }
+
+int count_of(const std::vector<bool>& flags) { return static_cast<int>(std::count(flags.begin(), flags.end(), true)); }
 
 std::vector<double> fitness_of(const std::vector<Individual>& population) {
   std::vector<double> f;
   f.reserve(population.size());
   for (const auto& ind : population) f.push_back(ind.fitness);
   return f;
+}
+
+// Members that rank among the `top` best without having run the reference conditions
+// (they climbed as the members above them were replaced) run them now and keep the least
+// of their two fitnesses, round after round as children do, so that after every
+// iteration the `top` best have all survived them. A failure under them fails the member
+// and is recorded. Returns how many members it verified.
+int verify_members(Evaluator& evaluator, GaState& state, int iteration) {
+  std::vector<Individual>& population = state.population;
+  int count = 0;
+  for (;;) {
+    const Ranking ranking = rank_by_fitness(fitness_of(population));
+    std::vector<std::size_t> which;
+    for (std::size_t k = 0; k < ranking.order.size() && k < static_cast<std::size_t>(state.config.verify_top); ++k) {
+      const auto i = static_cast<std::size_t>(ranking.order[k]);
+      if (!population[i].verified && population[i].fitness > 0) which.push_back(i);
+    }
+    if (which.empty()) return count;
+    std::sort(which.begin(), which.end());
+    std::vector<robot::Robot> robots;
+    std::vector<Evaluation> results;
+    std::vector<std::size_t> all;
+    for (const std::size_t i : which) {
+      all.push_back(robots.size());
+      robots.push_back(population[i].robot);
+      results.push_back({population[i].fitness, population[i].failure});
+    }
+    verify(evaluator, robots, all, results);
+    for (std::size_t k = 0; k < which.size(); ++k) {
+      Individual& member = population[which[k]];
+      member.fitness = results[k].fitness;
+      member.failure = results[k].failure;
+      member.verified = true;
+      if (!member.failure.empty()) state.failures.push_back({iteration, member.id, member.failure});
+      // the lineage shows the fitness the member has now
+      const auto record = std::lower_bound(state.archive.begin(), state.archive.end(), member.id,
+                                           [](const Record& r, std::uint64_t id) { return r.id < id; });
+      if (record != state.archive.end() && record->id == member.id) record->fitness = member.fitness;
+    }
+    count += static_cast<int>(which.size());
+  }
 }
 
 // the records of `wanted` and of all their ancestors, ascending id; `archive` ascends too,
@@ -128,11 +170,13 @@ const LogRow& Evolution::initialize(Evaluator& evaluator) {
   }
   std::vector<Evaluation> results = evaluate_batch(evaluator, robots);
   LogRow counts;
-  if (c.verify_top > 0) counts.verified = verify_best(evaluator, {}, c.verify_top, robots, results);
+  const std::vector<bool> verified = verify_best(evaluator, {}, c.verify_top, robots, results);
+  counts.verified = count_of(verified);
 
   for (std::size_t i = 0; i < robots.size(); ++i) {
     Individual ind{m_state.next_id++, {}, Operator::random, 0, std::move(robots[i]), results[i].fitness,
                    results[i].failure};
+    ind.verified = verified[i];
     if (!ind.failure.empty()) {
       ++counts.failed;
       m_state.failures.push_back({0, ind.id, ind.failure});
@@ -173,45 +217,54 @@ const LogRow& Evolution::step(Evaluator& evaluator) {
   // 2. one batch; nothing has changed yet if it throws. The children that would rank
   //    among the verify_top best also run the reference conditions
   std::vector<Evaluation> results = evaluate_batch(evaluator, robots);
-  const int verified = c.verify_top > 0 ? verify_best(evaluator, m_state.population, c.verify_top, robots, results) : 0;
+  const std::vector<bool> verified = verify_best(evaluator, m_state.population, c.verify_top, robots, results);
 
   // 3. insert in child order, each replacing a member drawn by rank from the population
-  //    as the previous insertions left it
+  //    as the previous insertions left it; into a copy, as step 4 evaluates again and
+  //    the run must not change if that throws
+  GaState next = m_state;
   int invalid = 0, failed = 0;
   double best = this->best().fitness;
   for (std::size_t k = 0; k < children.size(); ++k) {
     Child& child = children[k];
-    Individual ind{m_state.next_id++, std::move(child.parents), child.op, iteration, std::move(child.robot),
-                   results[k].fitness, results[k].failure, child.body_born};
+    Individual ind{next.next_id++, std::move(child.parents), child.op, iteration, std::move(child.robot),
+                   results[k].fitness, results[k].failure, child.body_born, verified[k]};
     if (child.replaced_invalid) ++invalid;
     if (!ind.failure.empty()) {
       ++failed;
-      m_state.failures.push_back({iteration, ind.id, ind.failure});
+      next.failures.push_back({iteration, ind.id, ind.failure});
     }
-    m_state.archive.push_back(record_of(ind));
-    core::Rng rng = stream(m_state.seed, iteration, static_cast<int>(k), Purpose::replacement);
-    const int victim = select_replaced(breeding_ranking(m_state.population, c, iteration), rng);
+    next.archive.push_back(record_of(ind));
+    core::Rng rng = stream(next.seed, iteration, static_cast<int>(k), Purpose::replacement);
+    const int victim = select_replaced(breeding_ranking(next.population, c, iteration), rng);
     if (ind.fitness > best) {
       best = ind.fitness;
-      m_state.bests.push_back({iteration, ind.id, ind.fitness, ind.robot});
+      next.bests.push_back({iteration, ind.id, ind.fitness, ind.robot});
     }
-    m_state.population[static_cast<std::size_t>(victim)] = std::move(ind);
+    next.population[static_cast<std::size_t>(victim)] = std::move(ind);
   }
 
-  // 4. forget who no member descends from
-  std::set<std::uint64_t> living;
-  for (const auto& ind : m_state.population) living.insert(ind.id);
-  m_state.archive = ancestors_of(m_state.archive, std::move(living));
+  // 4. members that climbed among the verify_top best unverified run the reference
+  //    conditions now, so that the best the run reports have all survived them
+  const std::size_t failures_before = next.failures.size();
+  const int promoted = c.verify_top > 0 ? verify_members(evaluator, next, iteration) : 0;
+  failed += static_cast<int>(next.failures.size() - failures_before);
 
-  m_state.evaluations += c.population;
-  m_state.iteration = iteration;
-  LogRow row = summarize(m_state.population);
+  // 5. forget who no member descends from
+  std::set<std::uint64_t> living;
+  for (const auto& ind : next.population) living.insert(ind.id);
+  next.archive = ancestors_of(next.archive, std::move(living));
+
+  next.evaluations += c.population;
+  next.iteration = iteration;
+  LogRow row = summarize(next.population);
   row.iteration = iteration;
-  row.evaluations = m_state.evaluations;
+  row.evaluations = next.evaluations;
   row.invalid = invalid;
   row.failed = failed;
-  row.verified = verified;
-  m_state.log.push_back(row);
+  row.verified = count_of(verified) + promoted;
+  next.log.push_back(row);
+  m_state = std::move(next);
   return m_state.log.back();
 }
 

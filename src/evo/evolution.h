@@ -13,7 +13,10 @@
 // from the population as it is at that moment. With Config::verify_top, the children
 // that would rank among that many best of the members and the batch together run the
 // reference conditions first, in as many more batches as it takes
-// (Evaluator::evaluate_reference), so a member's fitness is fixed at its birth.
+// (Evaluator::evaluate_reference); after the insertions, members that climbed among that
+// many best unverified (as the members above them were replaced) run them too. A
+// member's fitness falls at most once, when it is verified, and the best never falls: it
+// was verified when it became the best.
 //
 // NOTE: determinism. The state holds no generator: every draw comes from
 // stream(seed, iteration, index, purpose) (streams.h), and the batch's results are stored

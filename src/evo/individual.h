@@ -35,6 +35,7 @@ struct Individual {
   double fitness = 0.0;
   std::string failure;                 ///< why the evaluation failed (fitness 0); empty when ok
   int body_born = 0;                   ///< iteration at which its body (robot::same_body) first appeared
+  bool verified = false;               ///< its fitness includes the reference conditions (Config::verify_top)
 
   bool operator==(const Individual&) const = default;
 };

@@ -21,7 +21,7 @@ struct LogRow {
   int diversity = 0;              ///< distinct bodies in the population, in [1, population] (distinct_bodies)
   int invalid = 0;                ///< children of this iteration replaced by random robots
   int failed = 0;                 ///< evaluations of this iteration that failed (scored 0 with a reason)
-  int verified = 0;               ///< children of this iteration that also ran the reference conditions (verify_top)
+  int verified = 0;               ///< robots of this iteration that also ran the reference conditions (verify_top): children, and members that climbed among the best
   double wall_seconds = 0.0;      ///< s; not computed here: the caller measures and sets it
 
   bool operator==(const LogRow&) const = default;
@@ -53,7 +53,7 @@ int distinct_bodies(const std::vector<Individual>& population);
 struct LogTotals {
   int invalid = 0;  ///< children replaced by random robots
   int failed = 0;   ///< evaluations that failed
-  int verified = 0;  ///< children that also ran the reference conditions
+  int verified = 0;  ///< robots that also ran the reference conditions
 };
 
 LogTotals totals(const std::vector<LogRow>& log);

@@ -52,9 +52,10 @@ Data summary(const ReportData& r) {
   if (f.verify_top > 0) {
     const std::string of_all =
         f.evaluations > 0 ? " (" + fixed(100.0 * f.verified_robots / static_cast<double>(f.evaluations), 1) + " %)" : "";
-    facts.push_back(fact("Verified at birth", format_count(f.verified_robots) + of_all + ", those that would rank among the " +
-                                                  std::to_string(f.verify_top) +
-                                                  " best: scored by the least distance of their own and adam verify's episodes"));
+    facts.push_back(fact("Verified", format_count(f.verified_robots) + of_all + ", the children that would rank among the " +
+                                         std::to_string(f.verify_top) +
+                                         " best and the members that climbed among them: scored by the least distance of "
+                                         "their own and adam verify's episodes"));
   }
   facts.push_back(fact("Started", format_utc(f.started)));
   facts.push_back(fact("Ended", f.ended.empty() ? "not finished" : format_utc(f.ended)));

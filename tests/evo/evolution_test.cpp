@@ -263,8 +263,13 @@ TEST(Evolution, ChildrenThatWouldRankAmongTheBestAlsoRunTheReferenceConditions) 
   auto run = Evolution::create(c, 7);
   ASSERT_TRUE(run.ok());
   const auto own_of = [](const robot::Robot& r) { return analytic_fitness(r).fitness; };
+  // a robot's fitness once verified: the least of both, or the failure
+  const auto least = [&](const robot::Robot& r) {
+    const Evaluation ref = Recording::reference_of(r);
+    return !ref.failure.empty() ? ref : Evaluation{std::min(own_of(r), ref.fitness), ""};
+  };
 
-  int lowered = 0, failed = 0, passed_over = 0;
+  int lowered = 0, failed = 0, passed_over = 0, climbed = 0;
   std::vector<Individual> before;
   for (int it = 0; it <= c.iterations; ++it) {
     const std::uint64_t first_id = run->state().next_id;
@@ -272,46 +277,54 @@ TEST(Evolution, ChildrenThatWouldRankAmongTheBestAlsoRunTheReferenceConditions) 
     if (it == 0) run->initialize(eval);
     else run->step(eval);
     const auto& children = eval.own.back();
-    std::vector<robot::Robot> verified_robots;
+    std::vector<robot::Robot> checked;  // every robot that ran the reference conditions in this iteration
     for (std::size_t b = reference_batches; b < eval.reference.size(); ++b)
-      verified_robots.insert(verified_robots.end(), eval.reference[b].begin(), eval.reference[b].end());
-    EXPECT_EQ(run->log().back().verified, static_cast<int>(verified_robots.size())) << "iteration " << it;
-    // each child's fitness as the run gives it: the least of both, or the failure
-    std::vector<Evaluation> final;
-    std::vector<bool> verified;
-    for (const auto& r : children) {
-      const bool v = std::find(verified_robots.begin(), verified_robots.end(), r) != verified_robots.end();
+      checked.insert(checked.end(), eval.reference[b].begin(), eval.reference[b].end());
+    const auto was_checked = [&](const robot::Robot& r) {
+      return std::find(checked.begin(), checked.end(), r) != checked.end();
+    };
+    EXPECT_EQ(run->log().back().verified, static_cast<int>(checked.size())) << "iteration " << it;
+    for (const auto& r : checked) {
       const Evaluation ref = Recording::reference_of(r);
-      verified.push_back(v);
-      final.push_back(!v ? analytic_fitness(r) : !ref.failure.empty() ? ref : Evaluation{std::min(own_of(r), ref.fitness), ""});
-      if (v && !ref.failure.empty()) ++failed;
-      if (v && ref.failure.empty() && ref.fitness < own_of(r)) ++lowered;
+      if (!ref.failure.empty()) ++failed;
+      else if (ref.fitness < own_of(r)) ++lowered;
     }
-    // no child among the three best of the members and the batch is left unverified, and
-    // every verified one was among them by its own distance (the third best only falls
-    // as the rounds lower children)
+    // the children's fitness at their birth, where the ones among the three best of the
+    // members and the batch together ran the reference conditions
+    std::vector<Evaluation> final;
+    for (const auto& r : children) final.push_back(was_checked(r) ? least(r) : analytic_fitness(r));
     const auto [third, best] = top_of(before, final, 3);
     const double members_third = before.empty() ? 0.0 : top_of(before, {}, 3).first;
     for (std::size_t k = 0; k < children.size(); ++k) {
       if (best.count(k) && own_of(children[k]) > 0) {
-        EXPECT_TRUE(verified[k]) << "iteration " << it << ", child " << k;
+        EXPECT_TRUE(was_checked(children[k])) << "iteration " << it << ", child " << k;
       }
-      if (verified[k]) {
-        EXPECT_GE(own_of(children[k]), third) << "iteration " << it << ", child " << k;
-      }
-      if (!before.empty() && !verified[k] && own_of(children[k]) > members_third) ++passed_over;
-      for (const auto& ind : run->population()) {  // unless a later child replaced it
-        if (ind.id == first_id + k) {
-          EXPECT_EQ(ind.fitness, final[k].fitness) << "iteration " << it << ", child " << k;
-          EXPECT_EQ(ind.failure, final[k].failure);
-        }
-      }
+      if (!before.empty() && !best.count(k) && own_of(children[k]) > members_third) ++passed_over;
     }
-    before = run->population();
+    // every member's fitness is its own, or the least of both once verified; after each
+    // iteration the three best are verified, members that climbed there included
+    const auto& members = run->population();
+    for (const auto& ind : members) {
+      const Evaluation want = ind.verified ? least(ind.robot) : analytic_fitness(ind.robot);
+      EXPECT_EQ(ind.fitness, want.fitness) << "iteration " << it << ", member " << ind.id;
+      EXPECT_EQ(ind.failure, want.failure);
+      if (ind.verified && ind.id < first_id && was_checked(ind.robot)) ++climbed;
+    }
+    for (const Individual* ind : run->top(3))
+      EXPECT_TRUE(ind->verified || ind->fitness == 0) << "iteration " << it << ", member " << ind->id;
+    // and nothing else ran them: each robot checked was a child among the best at its
+    // birth, or is a member now
+    for (const auto& r : checked) {
+      const bool child_among_best = std::find(children.begin(), children.end(), r) != children.end() && own_of(r) >= third;
+      const bool member = std::any_of(members.begin(), members.end(), [&](const Individual& m) { return m.robot == r; });
+      EXPECT_TRUE(child_among_best || member) << "iteration " << it;
+    }
+    before = members;
   }
   EXPECT_GT(lowered, 0);  // or the test would show nothing
   EXPECT_GT(failed, 0);
   EXPECT_GT(passed_over, 0);  // above the third best member, but not among the three best with its batch
+  EXPECT_GT(climbed, 0);      // a member born earlier verified as it climbed among the three best
   for (const auto& x : run->failures()) EXPECT_EQ(x.reason, "blew up (under dt/4)");
   EXPECT_EQ(static_cast<int>(run->failures().size()), failed);
 
@@ -323,6 +336,42 @@ TEST(Evolution, ChildrenThatWouldRankAmongTheBestAlsoRunTheReferenceConditions) 
   while (!off->finished()) off->step(plain);
   EXPECT_TRUE(plain.reference.empty());
   for (const auto& row : off->log()) EXPECT_EQ(row.verified, 0);
+}
+
+TEST(Evolution, AnIterationThatFailsWhileVerifyingMembersChangesNothing) {
+  // the reference conditions fail for any robot born before this iteration's children
+  class FailsOnMembers final : public Evaluator {
+   public:
+    std::vector<Evaluation> evaluate(const std::vector<robot::Robot>& robots) override {
+      latest = robots;
+      return inner.evaluate(robots);
+    }
+    std::vector<Evaluation> evaluate_reference(const std::vector<robot::Robot>& robots) override {
+      for (const auto& r : robots)
+        if (std::find(latest.begin(), latest.end(), r) == latest.end()) throw std::runtime_error("worker lost");
+      return inner.evaluate_reference(robots);
+    }
+    Recording inner;
+    std::vector<robot::Robot> latest;
+  };
+  Config c = small_config(12, 40);
+  c.verify_top = 3;
+  c.max_random_modules = 9;
+  FailsOnMembers eval;
+  auto run = Evolution::create(c, 7);
+  run->initialize(eval);
+  bool threw = false;
+  while (!run->finished() && !threw) {
+    const std::string before = run->checkpoint();
+    try {
+      run->step(eval);
+    } catch (const std::runtime_error& e) {
+      threw = true;
+      EXPECT_STREQ(e.what(), "worker lost");
+      EXPECT_EQ(run->checkpoint(), before);
+    }
+  }
+  EXPECT_TRUE(threw);  // a member climbed among the three best in some iteration
 }
 
 TEST(Evolution, WithoutReferenceConditionsVerifyTopIsALogicError) {

@@ -110,9 +110,9 @@ TEST(Page, ShowsTheRunsFacts) {
   EXPECT_NE(html.find("3.39\u00d7"), std::string::npos) << "1.266 m against the quadruped's 0.373 m";
 }
 
-TEST(Page, SaysHowManyRobotsWereVerifiedAtBirthWhenTheRunDid) {
+TEST(Page, SaysHowManyRobotsWereVerifiedWhenTheRunDid) {
   const auto shows_it = [](const std::vector<std::string>& terms) {
-    return std::find(terms.begin(), terms.end(), "Verified at birth") != terms.end();
+    return std::find(terms.begin(), terms.end(), "Verified") != terms.end();
   };
   ReportData d = sample();  // verify_top 0
   EXPECT_FALSE(shows_it(XmlDocument(render(d)).values("//dl[@class='facts']//dt")));
@@ -120,7 +120,7 @@ TEST(Page, SaysHowManyRobotsWereVerifiedAtBirthWhenTheRunDid) {
   d.run.verified_robots = 122;
   const std::string html = render(d);
   EXPECT_TRUE(shows_it(XmlDocument(html).values("//dl[@class='facts']//dt")));
-  EXPECT_NE(html.find("122 (5.0 %), those that would rank among the 10 best"), std::string::npos) << "122 of 2,440";
+  EXPECT_NE(html.find("122 (5.0 %), the children that would rank among the 10 best and the members that climbed"), std::string::npos) << "122 of 2,440";
 }
 
 TEST(Page, LinksEveryPictureAndFile) {
