@@ -38,20 +38,25 @@ TEST(Evolution, ProtectingNewBodiesRanksByBodyAgeAndKeepsTheBest) {
   FunctionEvaluator eval(analytic_fitness);
   Config c = small_config(30, 15);
   c.protect_new_bodies = 1;
-  const Evolution protecting = run_to_end(c, 2, eval);
+  auto protecting = Evolution::create(c, 2);
+  protecting->initialize(eval);
+  int inherited = 0;  // members, over the iterations, whose body is older than they are
+  while (!protecting->finished()) {
+    protecting->step(eval);
+    for (const auto& ind : protecting->population()) {
+      EXPECT_LE(ind.body_born, ind.born);
+      EXPECT_GE(ind.body_born, 0);
+      inherited += ind.body_born < ind.born;
+    }
+  }
   c.protect_new_bodies = 0;
   const Evolution plain = run_to_end(c, 2, eval);
-  EXPECT_NE(protecting.population(), plain.population());  // the setting is read
-  const auto& log = protecting.log();
+  EXPECT_NE(protecting->population(), plain.population());  // the setting is read
+  const auto& log = protecting->log();
   for (std::size_t i = 1; i < log.size(); ++i) EXPECT_GE(log[i].best, log[i - 1].best);  // the best is kept
   EXPECT_GT(log.back().best, log.front().best + 2.0);
-  for (const auto& ind : protecting.population()) {
-    EXPECT_LE(ind.body_born, ind.born);
-    EXPECT_GE(ind.body_born, 0);
-  }
   // bodies older than their members are what the ranking reads
-  EXPECT_TRUE(std::any_of(protecting.population().begin(), protecting.population().end(),
-                          [](const Individual& ind) { return ind.body_born < ind.born; }));
+  EXPECT_GT(inherited, 10);
 }
 
 TEST(Evolution, LogRowsCountWhatHappened) {
