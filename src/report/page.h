@@ -34,7 +34,7 @@ struct RunFacts {
   double evaluations_per_second = 0.0;
   int invalid_children = 0;
   int failed_evaluations = 0;
-  int verify_top = 0;                ///< of the config: how many best the run verified at birth
+  int verify_top = 0;                ///< of the config: how many best the run kept verified
   int verified_robots = 0;           ///< that also ran the reference conditions
   int iterations = 0;                ///< done
   int iterations_planned = 0;
