@@ -29,14 +29,13 @@
 #include <string>
 #include <vector>
 
-#include "core/files.h"
-#include "core/limits.h"
+#include "core/math.h"
 #include "core/numbers.h"
 #include "interop/formats.h"
 #include "interop/mujoco_gait.h"
 #include "interop/mujoco_model.h"
 #include "runs/config.h"
-#include "script/script.h"
+#include "runs/robot_file.h"
 #include "sim/episode.h"
 #include "support/sized_robot.h"
 
@@ -154,15 +153,13 @@ int main(int argc, char** argv) {
   int failures = 0;
   std::vector<Subject> subjects;
   for (const auto& file : robots) {
-    const auto text = core::read_text_file(file, core::kMaxScriptBytes);
-    auto loaded = text ? script::load(*text, file, {settings.cube_size, settings.cube_mass})
-                       : core::Result<script::Loaded>(text.diagnostics());
+    const auto loaded = runs::load_robot_file(file, config_path);  // built at the config's cube size and mass
     if (!loaded) {
       std::fputs(core::format_all(loaded.diagnostics()).c_str(), stderr);
       ++failures;
       continue;
     }
-    subjects.push_back({file.substr(file.find_last_of('/') + 1), loaded->robot, loaded->paths});
+    subjects.push_back({file.substr(file.find_last_of('/') + 1), loaded->loaded.robot, loaded->loaded.paths});
   }
   for (const int n : random_sizes)
     subjects.push_back({"random, " + std::to_string(n) + " modules", testing::sized_robot(n), {}});

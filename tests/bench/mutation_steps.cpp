@@ -13,14 +13,12 @@
 #include <string>
 #include <vector>
 
-#include "core/files.h"
-#include "core/limits.h"
 #include "core/numbers.h"
 #include "core/rng.h"
 #include "evo/detail/mutation.h"
 #include "runs/config.h"
+#include "runs/robot_file.h"
 #include "runs/sim_evaluator.h"
-#include "script/script.h"
 
 namespace {
 
@@ -97,15 +95,13 @@ int main(int argc, char** argv) {
   int failures = 0;
   for (std::size_t r = 0; r < robots.size(); ++r) {
     const std::string& file = robots[r];
-    const auto text = core::read_text_file(file, core::kMaxScriptBytes);
-    auto loaded = text ? script::load(*text, file, {settings.cube_size, settings.cube_mass})
-                       : core::Result<script::Loaded>(text.diagnostics());
+    const auto loaded = runs::load_robot_file(file, config_path);  // built at the config's cube size and mass
     if (!loaded) {
       std::fputs(core::format_all(loaded.diagnostics()).c_str(), stderr);
       ++failures;
       continue;
     }
-    const robot::Robot& parent = loaded->robot;
+    const robot::Robot& parent = loaded->loaded.robot;
     const double base = score(parent).fitness;
     const std::string name = file.substr(file.find_last_of('/') + 1);
     for (const Row& row : rows) {
