@@ -42,8 +42,6 @@ evo::Config numbers_only(evo::Config base, double step, double smallest) {
   return base;
 }
 
-std::optional<double> number(const char* text) { return core::parse_double(text); }
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -57,11 +55,11 @@ int main(int argc, char** argv) {
     if (a == "--config" && has_value) {
       config_path = argv[++i];
     } else if (a == "--children" && has_value) {
-      const auto n = number(argv[++i]);
+      const auto n = core::parse_double(argv[++i]);
       if (!n || *n < 1 || *n > 100000) return std::fprintf(stderr, "--children needs a count in [1, 100000]\n"), 2;
       children = static_cast<int>(*n);
     } else if ((a == "--step" || a == "--smallest") && has_value) {
-      const auto v = number(argv[++i]);
+      const auto v = core::parse_double(argv[++i]);
       if (!v || *v <= 0 || *v > (a == "--step" ? 10.0 : 1.0))
         return std::fprintf(stderr, "%s needs a number in (0, %s]\n", a.c_str(), a == "--step" ? "10" : "1"), 2;
       asked.emplace_back(a == "--smallest", *v);
