@@ -62,9 +62,9 @@ std::optional<MujocoOverride> parse_override(const std::string& text) {
     if (value != "elliptic" && value != "pyramidal") return std::nullopt;
     o.value = value == "elliptic" ? mjCONE_ELLIPTIC : mjCONE_PYRAMIDAL;
   } else if (o.name == "impratio" || o.name == "noslip" || o.name == "solref" || o.name == "step" || o.name == "limit") {
-    char* end = nullptr;
-    o.value = std::strtod(value.c_str(), &end);
-    if (end == value.c_str() || *end != 0 || !(o.value > 0)) return std::nullopt;
+    const auto number = core::parse_double(value);
+    if (!number || !(*number > 0)) return std::nullopt;
+    o.value = *number;
   } else {
     return std::nullopt;
   }
