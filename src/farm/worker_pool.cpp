@@ -162,7 +162,10 @@ void WorkerPool::start(Worker& worker) {
   if (pid == 0) {
     ::prctl(PR_SET_PDEATHSIG, SIGKILL);
     if (::getppid() != master) ::_exit(0);  // the caller died before prctl took effect
+    // a Ctrl-C, or a SIGTERM to the whole process group (a batch system's stop), is the
+    // caller's to handle: it finishes the iteration with its workers, then saves
     ::signal(SIGINT, SIG_IGN);
+    ::signal(SIGTERM, SIG_IGN);
     // a worker holds no copy of the caller's files: other workers' pipes must close when
     // the caller closes them, and a run folder's lock must end with the caller
     const auto own = static_cast<unsigned>(fds[1]);

@@ -16,8 +16,9 @@
 //
 // Robustness: every child is waited for (no zombies), system calls are retried on EINTR,
 // writes use MSG_NOSIGNAL (no SIGPIPE in the caller), workers die with the process that
-// made them (PR_SET_PDEATHSIG) and exit when their pipe closes, and they ignore SIGINT so
-// that a Ctrl-C on the terminal reaches only the caller, which decides what to do.
+// made them (PR_SET_PDEATHSIG) and exit when their pipe closes, and they ignore SIGINT and
+// SIGTERM so that a Ctrl-C on the terminal, or a stop sent to the whole process group (as
+// a batch system sends it), reaches only the caller, which decides what to do.
 //
 // NOTE: thread-safety. Create and destroy a pool from one thread of a process that runs
 // no other threads at that moment: fork() copies only the calling thread, and the

@@ -215,6 +215,19 @@ TEST_F(Evolve, InterruptSavesAndSaysHowToResume) {
   EXPECT_EQ(differences(comparable_files(dir), comparable_files(run("ref"))), "");
 }
 
+TEST_F(Evolve, AStopSentToTheWholeProcessGroupLosesNoEvaluation) {
+  // as a batch system stops a job: SIGTERM to the caller and its workers at once
+  const std::string dir = tmp / "group";
+  const pid_t pid = start_adam({"evolve", config(), "--out", dir, "--quiet", "--no-report"}, tmp / "group.log", {},
+                               ADAM_BINARY, true);
+  ASSERT_TRUE(wait_for_rows(dir, 2, pid));
+  kill(-pid, SIGTERM);
+  EXPECT_EQ(wait_adam(pid), 128 + SIGTERM);
+  EXPECT_EQ(read_file(dir + "/failures.csv").find("worker crashed"), std::string::npos) << read_file(dir + "/failures.csv");
+  ASSERT_EQ(run_adam({"evolve", "--resume", dir, "--quiet", "--no-report"}, tmp / "resumed.log"), 0) << read_file(tmp / "resumed.log");
+  EXPECT_EQ(differences(comparable_files(dir), comparable_files(run("ref"))), "");
+}
+
 TEST_F(Evolve, CorruptCheckpointIsRefused) {
   const std::string dir = run("a");
   std::string bytes = read_file(dir + "/checkpoint.bin");

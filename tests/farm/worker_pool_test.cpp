@@ -48,6 +48,21 @@ TEST(WorkerPool, WhatAWorkerChangesStaysInTheWorker) {
   EXPECT_EQ(std::getenv("ADAM_WORKER_POOL_TEST"), nullptr);
 }
 
+TEST(WorkerPool, AnInterruptOrATerminationSentToTheWorkersIsTheCallersToHandle) {
+  // a Ctrl-C on the terminal, or a batch system's SIGTERM to the whole process group,
+  // reaches the workers in the middle of a job: the job still ends with its reply
+  WorkerPool pool(
+      [](std::string_view job) {
+        std::raise(job == "int" ? SIGINT : SIGTERM);
+        return "done " + std::string(job);
+      },
+      {2, 10.0});
+  const auto replies = pool.run({"int", "term", "term"});
+  for (const auto& r : replies) EXPECT_EQ(r.failure, "");
+  EXPECT_EQ(replies.at(1).bytes, "done term");
+  EXPECT_EQ(pool.lost_workers(), 0);
+}
+
 TEST(WorkerPool, AStopEndsTheRunAtOnceAndFailsWhatIsNotDone) {
   WorkerPool pool(
       [](std::string_view job) {

@@ -30,9 +30,11 @@ settle = 0.5
 /// Starts `adam ARGS...` (or another build of it, `binary`) with stdout and stderr into
 /// `log`; returns its pid.
 inline pid_t start_adam(const std::vector<std::string>& args, const std::string& log,
-                        const std::vector<std::string>& env = {}, const std::string& binary = ADAM_BINARY) {
+                        const std::vector<std::string>& env = {}, const std::string& binary = ADAM_BINARY,
+                        bool own_group = false) {
   const pid_t pid = fork();
   if (pid == 0) {
+    if (own_group) setpgid(0, 0);  // so that kill(-pid, ...) reaches it and its workers
     for (const auto& e : env) putenv(const_cast<char*>(e.c_str()));
     const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     dup2(fd, 1);
