@@ -12,7 +12,7 @@ bool operator==(const Config& a, const Config& b) {
          a.mutation == b.mutation && a.genes == b.genes && a.min_random_modules == b.min_random_modules &&
          a.max_random_modules == b.max_random_modules && a.max_modules == b.max_modules &&
          a.robust_evaluations == b.robust_evaluations && a.protect_new_bodies == b.protect_new_bodies &&
-         a.verify_top == b.verify_top &&
+         a.verify_top == b.verify_top && a.verify_agreement == b.verify_agreement &&
          a.workers == b.workers &&
          a.worker_time_limit == b.worker_time_limit && a.geometry.edge == b.geometry.edge &&
          a.geometry.cube_mass == b.geometry.cube_mass;
@@ -75,6 +75,8 @@ const std::vector<ConfigField>& config_fields() {
        0, 1, true, false, nullptr, nullptr, ADAM_WHOLE(protect_new_bodies)},
       {"robust_evaluations", "", "episodes per robot: the nominal one and the rest under a perturbed heading and friction, the first of them under ODE's exact solver (for robots of at most 12 bodies), the others under another solver seed; the fitness is the least distance",
        1, 16, true, false, nullptr, nullptr, ADAM_WHOLE(robust_evaluations)},
+      {"verify_agreement", "", "a verified robot whose least distance is under this fraction of the farthest of its episodes is fragile: it fails and scores 0, as its distance is not its own; 0: none fails for it",
+       0, 1, false, false, nullptr, nullptr, ADAM_REAL(verify_agreement)},
       {"verify_top", "", "a child that would rank among this many best of the population and its batch, or a member that climbs among them, also runs adam verify's conditions, and its fitness is the least distance of all its episodes; 0: none does",
        0, 10000, true, false, nullptr, nullptr, ADAM_WHOLE(verify_top)},
       {"workers", "", "evaluation processes; 0 = one per core (results do not depend on it)", 0, 256, true, false,

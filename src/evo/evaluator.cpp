@@ -31,7 +31,18 @@ Evaluation sanitized(Evaluation e) {
 Evaluation least_of(const Evaluation& own, const Evaluation& reference) {
   if (!own.failure.empty()) return own;
   if (!reference.failure.empty()) return reference;
-  return {std::min(own.fitness, reference.fitness), ""};
+  return {std::min(own.fitness, reference.fitness), "", std::max(farthest_of(own), farthest_of(reference))};
+}
+
+double farthest_of(const Evaluation& e) { return std::max(e.farthest, e.fitness); }
+
+Evaluation judged_agreement(const Evaluation& e, double agreement) {
+  const double farthest = farthest_of(e);
+  if (agreement <= 0 || !e.failure.empty() || e.fitness >= agreement * farthest) return e;
+  return {0.0,
+          "fragile: its episodes went " + core::format_fixed(e.fitness, 3) + " to " + core::format_fixed(farthest, 3) +
+              " m, the least under " + core::format_fixed(agreement, 2) + " of the farthest",
+          farthest};
 }
 
 EvaluationParts one_part(EvaluateOne fn) {

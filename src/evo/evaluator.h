@@ -13,6 +13,9 @@ namespace adam::evo {
 struct Evaluation {
   double fitness = 0.0;
   std::string failure;  ///< why it failed, empty when ok; a failed evaluation scores 0
+  /// m, the farthest distance of the episodes it combines (least_of); below `fitness`
+  /// it means `fitness`, as for one episode
+  double farthest = 0.0;
 
   bool operator==(const Evaluation&) const = default;
 };
@@ -65,8 +68,17 @@ Evaluation evaluate_guarded(const EvaluateOne& fn, const robot::Robot& robot);
 Evaluation sanitized(Evaluation evaluation);
 
 /// A robot's evaluation once it has also run the reference conditions: the least of the
-/// two distances, or the first failure (its own, then the reference one).
+/// two distances and the farthest of both, or the first failure (its own, then the
+/// reference one).
 Evaluation least_of(const Evaluation& own, const Evaluation& reference);
+
+/// The farthest distance `e` has seen: e.farthest, or its fitness when that is farther.
+double farthest_of(const Evaluation& e);
+
+/// `e` once verified (Config::verify_agreement): a distance under `agreement` times the
+/// farthest of its episodes fails it as fragile, since a gait whose distance changes that
+/// much with the solver's conditions has no distance of its own; 0 leaves it as it is.
+Evaluation judged_agreement(const Evaluation& e, double agreement);
 
 /// Evaluates the batch one robot after the other in this process: by `fn`, and under the
 /// reference conditions by `reference` (without it, as the base class does).

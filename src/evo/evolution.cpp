@@ -29,9 +29,10 @@ std::vector<Evaluation> evaluate_batch(Evaluator& evaluator, const std::vector<r
 }
 
 // The children `which` (indices into the batch) also run the reference conditions; each
-// keeps the least of its two fitnesses, and a failure under them fails it.
+// keeps the least of its two fitnesses, a failure under them fails it, and so does a
+// least distance under `agreement` times its farthest (judged_agreement).
 void verify(Evaluator& evaluator, const std::vector<robot::Robot>& robots, const std::vector<std::size_t>& which,
-            std::vector<Evaluation>& results) {
+            double agreement, std::vector<Evaluation>& results) {
   std::vector<robot::Robot> chosen;
   chosen.reserve(which.size());
   for (const std::size_t i : which) chosen.push_back(robots[i]);
@@ -39,7 +40,8 @@ void verify(Evaluator& evaluator, const std::vector<robot::Robot>& robots, const
   if (reference.size() != chosen.size())
     throw std::logic_error("the evaluator returned " + std::to_string(reference.size()) + " reference results for " +
                            std::to_string(chosen.size()) + " robots");
-  for (std::size_t k = 0; k < which.size(); ++k) results[which[k]] = least_of(results[which[k]], sanitized(reference[k]));
+  for (std::size_t k = 0; k < which.size(); ++k)
+    results[which[k]] = judged_agreement(least_of(results[which[k]], sanitized(reference[k])), agreement);
 }
 
 // Verifies the children of the batch that rank among the `top` best of the members and
@@ -47,9 +49,10 @@ void verify(Evaluator& evaluator, const std::vector<robot::Robot>& robots, const
 // may fall back and let another in) until none of those is left unverified. Members rank
 // ahead of children they tie with, children in batch order; one that went nowhere has
 // nothing to verify. Returns which children it verified.
-std::vector<bool> verify_best(Evaluator& evaluator, const std::vector<Individual>& members, int top,
+std::vector<bool> verify_best(Evaluator& evaluator, const std::vector<Individual>& members, const Config& config,
                               const std::vector<robot::Robot>& robots, std::vector<Evaluation>& results) {
   std::vector<bool> verified(results.size(), false);
+  const int top = config.verify_top;
   if (top <= 0) return verified;
   for (;;) {
     std::vector<std::pair<double, std::ptrdiff_t>> ranked;  // fitness, child index or -1
@@ -65,7 +68,7 @@ std::vector<bool> verify_best(Evaluator& evaluator, const std::vector<Individual
     }
     if (which.empty()) return verified;
     std::sort(which.begin(), which.end());
-    verify(evaluator, robots, which, results);
+    verify(evaluator, robots, which, config.verify_agreement, results);
     for (const std::size_t i : which) verified[i] = true;
   }
 }
@@ -102,13 +105,14 @@ int verify_members(Evaluator& evaluator, GaState& state, int iteration) {
     for (const std::size_t i : which) {
       all.push_back(robots.size());
       robots.push_back(population[i].robot);
-      results.push_back({population[i].fitness, population[i].failure});
+      results.push_back({population[i].fitness, population[i].failure, population[i].farthest});
     }
-    verify(evaluator, robots, all, results);
+    verify(evaluator, robots, all, state.config.verify_agreement, results);
     for (std::size_t k = 0; k < which.size(); ++k) {
       Individual& member = population[which[k]];
       member.fitness = results[k].fitness;
       member.failure = results[k].failure;
+      member.farthest = farthest_of(results[k]);
       member.verified = true;
       if (!member.failure.empty()) state.failures.push_back({iteration, member.id, member.failure});
       // the lineage shows the fitness the member has now
@@ -170,13 +174,14 @@ const LogRow& Evolution::initialize(Evaluator& evaluator) {
   }
   std::vector<Evaluation> results = evaluate_batch(evaluator, robots);
   LogRow counts;
-  const std::vector<bool> verified = verify_best(evaluator, {}, c.verify_top, robots, results);
+  const std::vector<bool> verified = verify_best(evaluator, {}, c, robots, results);
   counts.verified = count_of(verified);
 
   for (std::size_t i = 0; i < robots.size(); ++i) {
     Individual ind{m_state.next_id++, {}, Operator::random, 0, std::move(robots[i]), results[i].fitness,
                    results[i].failure};
     ind.verified = verified[i];
+    ind.farthest = farthest_of(results[i]);
     if (!ind.failure.empty()) {
       ++counts.failed;
       m_state.failures.push_back({0, ind.id, ind.failure});
@@ -217,7 +222,7 @@ const LogRow& Evolution::step(Evaluator& evaluator) {
   // 2. one batch; nothing has changed yet if it throws. The children that would rank
   //    among the verify_top best also run the reference conditions
   std::vector<Evaluation> results = evaluate_batch(evaluator, robots);
-  const std::vector<bool> verified = verify_best(evaluator, m_state.population, c.verify_top, robots, results);
+  const std::vector<bool> verified = verify_best(evaluator, m_state.population, c, robots, results);
 
   // 3. insert in child order, each replacing a member drawn by rank from the population
   //    as the previous insertions left it; into a copy, as step 4 evaluates again and
@@ -228,7 +233,7 @@ const LogRow& Evolution::step(Evaluator& evaluator) {
   for (std::size_t k = 0; k < children.size(); ++k) {
     Child& child = children[k];
     Individual ind{next.next_id++, std::move(child.parents), child.op, iteration, std::move(child.robot),
-                   results[k].fitness, results[k].failure, child.body_born, verified[k]};
+                   results[k].fitness, results[k].failure, child.body_born, verified[k], farthest_of(results[k])};
     if (child.replaced_invalid) ++invalid;
     if (!ind.failure.empty()) {
       ++failed;

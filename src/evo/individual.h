@@ -36,6 +36,7 @@ struct Individual {
   std::string failure;                 ///< why the evaluation failed (fitness 0); empty when ok
   int body_born = 0;                   ///< iteration at which its body (robot::same_body) first appeared
   bool verified = false;               ///< its fitness includes the reference conditions (Config::verify_top)
+  double farthest = 0.0;               ///< m, the farthest distance of its episodes (evo::farthest_of)
 
   bool operator==(const Individual&) const = default;
 };

@@ -21,6 +21,7 @@ std::string encode_result(std::uint32_t index, const evo::Evaluation& evaluation
   out.u32(index);
   out.f64(evaluation.fitness);
   out.str(evaluation.failure);
+  out.f64(evaluation.farthest);
   return out.bytes();
 }
 
@@ -46,6 +47,7 @@ std::optional<JobResult> decode_result(std::string_view bytes) {
   result.index = in.u32();
   result.evaluation.fitness = in.f64();
   result.evaluation.failure = in.str();
+  result.evaluation.farthest = in.f64();
   if (!in.ok() || !in.at_end()) return std::nullopt;
   return result;
 }

@@ -223,9 +223,10 @@ TEST(Evolution, FailuresScoreZeroAndAThrowingEvaluatorChangesNothing) {
 // the robot (a robot that is fragile there goes less far); it keeps every batch it is given
 class Recording final : public Evaluator {
  public:
+  // by module count: 3 and 9 go a little less far, 6 a quarter as far, 1, 4 and 7 blow up
   static Evaluation reference_of(const robot::Robot& r) {
     Evaluation e = analytic_fitness(r);
-    if (r.modules.size() % 3 == 0) e.fitness *= 0.25;
+    if (r.modules.size() % 3 == 0) e.fitness *= r.modules.size() % 2 == 0 ? 0.25 : 0.8;
     if (r.modules.size() % 3 == 1) e = {0.0, "blew up (under dt/4)"};
     return e;
   }
@@ -265,16 +266,22 @@ TEST(Evolution, ChildrenThatWouldRankAmongTheBestAlsoRunTheReferenceConditions) 
   c.verify_top = 3;
   c.max_random_modules = 9;
   Recording eval;
-  auto run = Evolution::create(c, 7);
+  auto run = Evolution::create(c, 3);
   ASSERT_TRUE(run.ok());
   const auto own_of = [](const robot::Robot& r) { return analytic_fitness(r).fitness; };
-  // a robot's fitness once verified: the least of both, or the failure
+  // a robot's fitness once verified: the least of both, or the failure, or fragile when
+  // the least is under verify_agreement (0.75) times the farthest
   const auto least = [&](const robot::Robot& r) {
     const Evaluation ref = Recording::reference_of(r);
-    return !ref.failure.empty() ? ref : Evaluation{std::min(own_of(r), ref.fitness), ""};
+    if (!ref.failure.empty()) return ref;
+    const double lo = std::min(own_of(r), ref.fitness), hi = std::max(own_of(r), ref.fitness);
+    return lo < 0.75 * hi ? Evaluation{0.0, "fragile"} : Evaluation{lo, ""};
   };
+  // the reason without its figures
+  const auto kind_of = [](const std::string& failure) { return failure.substr(0, failure.find(':')); };
+  ASSERT_EQ(c.verify_agreement, 0.75);
 
-  int lowered = 0, failed = 0, passed_over = 0, climbed = 0;
+  int lowered = 0, failed = 0, fragile = 0, passed_over = 0, climbed = 0;
   std::vector<Individual> before;
   for (int it = 0; it <= c.iterations; ++it) {
     const std::uint64_t first_id = run->state().next_id;
@@ -292,6 +299,7 @@ TEST(Evolution, ChildrenThatWouldRankAmongTheBestAlsoRunTheReferenceConditions) 
     for (const auto& r : checked) {
       const Evaluation ref = Recording::reference_of(r);
       if (!ref.failure.empty()) ++failed;
+      else if (!least(r).failure.empty()) ++fragile;
       else if (ref.fitness < own_of(r)) ++lowered;
     }
     // the children's fitness at their birth, where the ones among the three best of the
@@ -312,7 +320,7 @@ TEST(Evolution, ChildrenThatWouldRankAmongTheBestAlsoRunTheReferenceConditions) 
     for (const auto& ind : members) {
       const Evaluation want = ind.verified ? least(ind.robot) : analytic_fitness(ind.robot);
       EXPECT_EQ(ind.fitness, want.fitness) << "iteration " << it << ", member " << ind.id;
-      EXPECT_EQ(ind.failure, want.failure);
+      EXPECT_EQ(kind_of(ind.failure), want.failure);
       if (ind.verified && ind.id < first_id && was_checked(ind.robot)) ++climbed;
     }
     for (const Individual* ind : run->top(3))
@@ -328,10 +336,30 @@ TEST(Evolution, ChildrenThatWouldRankAmongTheBestAlsoRunTheReferenceConditions) 
   }
   EXPECT_GT(lowered, 0);  // or the test would show nothing
   EXPECT_GT(failed, 0);
+  EXPECT_GT(fragile, 0);
   EXPECT_GT(passed_over, 0);  // above the third best member, but not among the three best with its batch
   EXPECT_GT(climbed, 0);      // a member born earlier verified as it climbed among the three best
-  for (const auto& x : run->failures()) EXPECT_EQ(x.reason, "blew up (under dt/4)");
-  EXPECT_EQ(static_cast<int>(run->failures().size()), failed);
+  for (const auto& x : run->failures())
+    if (kind_of(x.reason) == "fragile")
+      EXPECT_EQ(x.reason.find("fragile: its episodes went "), 0u) << x.reason;
+    else
+      EXPECT_EQ(x.reason, "blew up (under dt/4)");
+  EXPECT_EQ(static_cast<int>(run->failures().size()), failed + fragile);
+
+  // without verify_agreement no robot is fragile: the quarter distances are kept
+  Recording lenient;
+  c.verify_agreement = 0;
+  auto kept = Evolution::create(c, 3);
+  kept->initialize(lenient);
+  int quartered = 0;  // verified members of 6 modules that kept a distance
+  for (;;) {
+    for (const auto& ind : kept->population())
+      if (ind.verified && ind.robot.modules.size() == 6 && ind.fitness > 0) ++quartered;
+    if (kept->finished()) break;
+    kept->step(lenient);
+  }
+  for (const auto& x : kept->failures()) EXPECT_EQ(x.reason, "blew up (under dt/4)");
+  EXPECT_GT(quartered, 0);
 
   // and none of it without verify_top
   Recording plain;

@@ -414,12 +414,12 @@ TEST(JobCodec, JobsAndResultsReadBackExactlyAndMalformedOnesAreRefused) {
   bad[8] = static_cast<char>(0x80);  // a part number beyond what an int holds
   EXPECT_FALSE(decode_job(bad).has_value());
 
-  const Evaluation e{0.1 + 0.2, "worker crashed (signal 11)"};
+  const Evaluation e{0.1 + 0.2, "worker crashed (signal 11)", 0.7 + 0.1};
   const std::string result = encode_result(3, e);
   const auto read = decode_result(result);
   ASSERT_TRUE(read.has_value());
   EXPECT_EQ(read->index, 3u);
-  EXPECT_EQ(read->evaluation, e);  // the fitness bit for bit
+  EXPECT_EQ(read->evaluation, e);  // the distances bit for bit
   EXPECT_FALSE(decode_result(std::string_view(result).substr(0, result.size() - 1)).has_value());
   EXPECT_FALSE(decode_result(result + "x").has_value());
   EXPECT_FALSE(decode_result("").has_value());

@@ -140,7 +140,7 @@ TEST(Experiment, ProblemsAreReportedWhereTheyStand) {
   EXPECT_EQ(errors("seeds = 3\n" + v + "evolution.crossover = 0.5\n"),
             "e.toml:5:23: error: variant 'a': unknown key 'evolution.crossover' (known: population, iterations, "
             "crossover_rate, max_modules, max_random_modules, min_random_modules, protect_new_bodies, "
-            "robust_evaluations, verify_top, workers, worker_time_limit, [evolution.mutation], [evolution.genes])\n");
+            "robust_evaluations, verify_agreement, verify_top, workers, worker_time_limit, [evolution.mutation], [evolution.genes])\n");
   EXPECT_EQ(errors("seeds = 3\n" + v + "simulation.dt = 0.5\n"),
             "e.toml:5:17: error: variant 'a': simulation.dt: value 0.5 outside [0.0005, 0.02]\n");
   EXPECT_EQ(errors("seeds = 3\n" + v + "evolution.population = 1\n"),

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 
+#include "evo/config.h"
 #include "script/script.h"
 #include "sim/episode.h"
 #include "sim/verify.h"
@@ -53,6 +54,8 @@ TEST(SimEvaluator, KEvaluationsScoreTheLeastOfTheirDistances) {
   EXPECT_NE(*std::min_element(distances.begin(), distances.end()),
             *std::max_element(distances.begin(), distances.end()));
   EXPECT_EQ(sim_evaluator(short_settings(), 4)(robot).fitness, least);
+  // and they keep the farthest, which verify_agreement compares with
+  EXPECT_EQ(sim_evaluator(short_settings(), 4)(robot).farthest, *std::max_element(distances.begin(), distances.end()));
   // the first conditions of a longer evaluation are those of a shorter one
   const auto two = robust_conditions(robot, 2);
   EXPECT_EQ(sim::condition_name(two[1]), sim::condition_name(conditions[1]));
@@ -92,11 +95,16 @@ TEST(SimEvaluator, TheReferenceEvaluationIsTheLeastDistanceOfVerifysConditions) 
   const robot::Robot robot = example("caterpillar");
   const sim::Verification v = sim::verify(robot, short_settings());
   ASSERT_EQ(v.conditions.size(), sim::reference_conditions(robot).size());
-  double least = v.conditions.front().distance;
-  for (const auto& c : v.conditions) least = std::min(least, c.distance);
+  double least = v.conditions.front().distance, farthest = least;
+  for (const auto& c : v.conditions) {
+    least = std::min(least, c.distance);
+    farthest = std::max(farthest, c.distance);
+  }
   const auto e = evo::evaluate_parts(reference_evaluator(short_settings()), robot);
   EXPECT_EQ(e.failure, "");
   EXPECT_EQ(e.fitness, least);
+  EXPECT_EQ(e.farthest, farthest);
+  EXPECT_LT(least, farthest);  // or the line above would show nothing
 
   sim::Settings wild = short_settings();  // as above: the hinges fly past their stops
   wild.motor_stiffness = 100;
@@ -107,6 +115,21 @@ TEST(SimEvaluator, TheReferenceEvaluationIsTheLeastDistanceOfVerifysConditions) 
   const auto failed = evo::evaluate_parts(reference_evaluator(wild), example("snake"));
   EXPECT_EQ(failed.fitness, 0);
   EXPECT_NE(failed.failure.find(" (under "), std::string::npos) << failed.failure;
+}
+
+TEST(SimEvaluator, AVerifiedRobotIsFragileWhereAdamVerifyWouldSayIt) {
+  // the same ratio, so that a robot evolution keeps passes `adam verify`: every distance
+  // within verify_agreement of the farthest is within kRobustRatio of the nominal one
+  EXPECT_EQ(evo::Config{}.verify_agreement, sim::kRobustRatio);
+  const evo::Evaluation both = evo::least_of({1.0, ""}, {0.74, "", 0.9});
+  EXPECT_EQ(both.farthest, 1.0);
+  EXPECT_EQ(evo::judged_agreement(both, sim::kRobustRatio).failure,
+            "fragile: its episodes went 0.740 to 1.000 m, the least under 0.75 of the farthest");
+  EXPECT_EQ(evo::judged_agreement(both, sim::kRobustRatio).fitness, 0.0);
+  EXPECT_EQ(evo::judged_agreement(both, 0.7), both);
+  EXPECT_EQ(evo::judged_agreement(both, 0.0), both);
+  const evo::Evaluation failed{0.0, "blew up"};
+  EXPECT_EQ(evo::judged_agreement(failed, sim::kRobustRatio), failed);
 }
 
 // the exact solver in the first perturbed episode, for the robots it takes: the friction

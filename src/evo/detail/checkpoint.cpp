@@ -230,6 +230,8 @@ std::string encode_checkpoint(const GaState& s) {
   for (const auto& row : s.log) payload.i32(row.verified);
   payload.f64(s.config.mutation.smallest_scale);
   for (const auto& ind : s.population) payload.u8(ind.verified ? 1 : 0);
+  payload.f64(s.config.verify_agreement);
+  for (const auto& ind : s.population) payload.f64(ind.farthest);
 
   core::ByteWriter out;
   out.raw(kMagic);
@@ -287,13 +289,16 @@ core::Result<GaState> decode_checkpoint(std::string_view bytes, const std::strin
   for (auto& ind : s.population) ind.body_born = aged ? in.i32() : ind.born;
   s.config.verify_top = version >= kCheckpointVersionWithoutVerified ? in.i32() : 0;
   for (auto& row : s.log) row.verified = version >= kCheckpointVersionWithoutSmallestScale ? in.i32() : 0;
-  const bool current = version >= kCheckpointVersion;
-  s.config.mutation.smallest_scale = current ? in.f64() : 1.0;
+  const bool scaled = version >= kCheckpointVersionWithoutAgreement;
+  s.config.mutation.smallest_scale = scaled ? in.f64() : 1.0;
   for (auto& ind : s.population) {
-    const std::uint8_t verified = current ? in.u8() : 0;
+    const std::uint8_t verified = scaled ? in.u8() : 0;
     if (verified > 1) in.fail();
     ind.verified = verified == 1;
   }
+  const bool current = version >= kCheckpointVersion;
+  s.config.verify_agreement = current ? in.f64() : 0.0;
+  for (auto& ind : s.population) ind.farthest = current ? in.f64() : ind.fitness;
   if (!in.ok() || !in.at_end()) return refuse("its contents are malformed");
   const core::Diagnostics config_problems = validate(s.config);
   if (!config_problems.empty()) return refuse("its config is invalid: " + config_problems.front().message);
