@@ -38,7 +38,8 @@ double farthest_of(const Evaluation& e) { return std::max(e.farthest, e.fitness)
 
 Evaluation judged_agreement(const Evaluation& e, double agreement) {
   const double farthest = farthest_of(e);
-  if (agreement <= 0 || !e.failure.empty() || e.fitness >= agreement * farthest) return e;
+  if (agreement <= 0 || !e.failure.empty() || e.fitness >= agreement * farthest || farthest - e.fitness < kAgreeDistance)
+    return e;
   return {0.0,
           "fragile: its episodes went " + core::format_fixed(e.fitness, 3) + " to " + core::format_fixed(farthest, 3) +
               " m, the least under " + core::format_fixed(agreement, 2) + " of the farthest",

@@ -75,9 +75,14 @@ Evaluation least_of(const Evaluation& own, const Evaluation& reference);
 /// The farthest distance `e` has seen: e.farthest, or its fitness when that is farther.
 double farthest_of(const Evaluation& e);
 
+/// m: episodes closer than this agree whatever their ratio (a robot that barely moves has
+/// no meaningful ratio); sim::kAgreeDistance, the same tolerance for `adam verify`.
+inline constexpr double kAgreeDistance = 0.02;
+
 /// `e` once verified (Config::verify_agreement): a distance under `agreement` times the
-/// farthest of its episodes fails it as fragile, since a gait whose distance changes that
-/// much with the solver's conditions has no distance of its own; 0 leaves it as it is.
+/// farthest of its episodes, and kAgreeDistance or more short of it, fails it as fragile,
+/// since a gait whose distance changes that much with the solver's conditions has no
+/// distance of its own; 0 leaves it as it is.
 Evaluation judged_agreement(const Evaluation& e, double agreement);
 
 /// Evaluates the batch one robot after the other in this process: by `fn`, and under the

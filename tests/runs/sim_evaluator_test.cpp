@@ -121,6 +121,7 @@ TEST(SimEvaluator, AVerifiedRobotIsFragileWhereAdamVerifyWouldSayIt) {
   // the same ratio, so that a robot evolution keeps passes `adam verify`: every distance
   // within verify_agreement of the farthest is within kRobustRatio of the nominal one
   EXPECT_EQ(evo::Config{}.verify_agreement, sim::kRobustRatio);
+  EXPECT_EQ(evo::kAgreeDistance, sim::kAgreeDistance);
   const evo::Evaluation both = evo::least_of({1.0, ""}, {0.74, "", 0.9});
   EXPECT_EQ(both.farthest, 1.0);
   EXPECT_EQ(evo::judged_agreement(both, sim::kRobustRatio).failure,
@@ -128,6 +129,9 @@ TEST(SimEvaluator, AVerifiedRobotIsFragileWhereAdamVerifyWouldSayIt) {
   EXPECT_EQ(evo::judged_agreement(both, sim::kRobustRatio).fitness, 0.0);
   EXPECT_EQ(evo::judged_agreement(both, 0.7), both);
   EXPECT_EQ(evo::judged_agreement(both, 0.0), both);
+  // a robot that barely moves has no ratio to judge
+  const evo::Evaluation still = evo::least_of({0.001, ""}, {0.019, ""});
+  EXPECT_EQ(evo::judged_agreement(still, sim::kRobustRatio), still);
   const evo::Evaluation failed{0.0, "blew up"};
   EXPECT_EQ(evo::judged_agreement(failed, sim::kRobustRatio), failed);
 }
