@@ -86,7 +86,8 @@ core::Result<std::vector<BaselineResult>> measure_baselines(const RunConfig& con
   // scored as a child that would rank among the best is, so that the two compare
   if (config.evolution.verify_top > 0) {
     const auto reference = evaluator.evaluate_reference(robots);
-    for (std::size_t i = 0; i < results.size(); ++i) results[i] = evo::least_of(results[i], reference[i]);
+    for (std::size_t i = 0; i < results.size(); ++i)
+      results[i] = evo::judged_agreement(evo::least_of(results[i], reference[i]), config.evolution.verify_agreement);
   }
   std::vector<BaselineResult> out;
   for (std::size_t i = 0; i < results.size(); ++i) out.push_back({(*baselines)[i].name, results[i].fitness, results[i].failure});
