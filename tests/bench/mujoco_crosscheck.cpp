@@ -124,7 +124,15 @@ int main(int argc, char** argv) {
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--config" && i + 1 < argc) config_path = argv[++i];
-    else if (a == "--random" && i + 1 < argc) random_sizes.push_back(std::atoi(argv[++i]));
+    else if (a == "--random" && i + 1 < argc) {
+      // a module count: a whole number in [1, 200], as max_modules allows
+      const auto n = core::parse_double(argv[++i]);
+      if (!n || *n != std::floor(*n) || *n < 1 || *n > 200) {
+        std::fprintf(stderr, "bench_mujoco_crosscheck: --random %s: not a module count in [1, 200]\n", argv[i]);
+        return 2;
+      }
+      random_sizes.push_back(static_cast<int>(*n));
+    }
     else if (a == "--speed") speed = true;
     else if (a == "--mujoco" && i + 1 < argc) {
       const auto o = parse_override(argv[++i]);
