@@ -9,6 +9,10 @@
 
 namespace adam::evo {
 
+namespace {
+constexpr std::string_view kFragile = "fragile: ";  // how judged_agreement's reasons begin
+}  // namespace
+
 Evaluation evaluate_guarded(const EvaluateOne& fn, const robot::Robot& robot) {
   try {
     return fn(robot);
@@ -41,10 +45,12 @@ Evaluation judged_agreement(const Evaluation& e, double agreement) {
   if (agreement <= 0 || !e.failure.empty() || e.fitness >= agreement * farthest || farthest - e.fitness < kAgreeDistance)
     return e;
   return {0.0,
-          "fragile: its episodes went " + core::format_fixed(e.fitness, 3) + " to " + core::format_fixed(farthest, 3) +
+          std::string(kFragile) + "its episodes went " + core::format_fixed(e.fitness, 3) + " to " + core::format_fixed(farthest, 3) +
               " m, the least under " + core::format_fixed(agreement, 2) + " of the farthest",
           farthest};
 }
+
+bool is_fragile(std::string_view failure) { return failure.rfind(kFragile, 0) == 0; }
 
 EvaluationParts one_part(EvaluateOne fn) {
   return {[](const robot::Robot&) { return 1; },

@@ -4,6 +4,7 @@
 
 #include <functional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "robot/robot.h"
@@ -84,6 +85,9 @@ inline constexpr double kAgreeDistance = 0.02;
 /// since a gait whose distance changes that much with the solver's conditions has no
 /// distance of its own; 0 leaves it as it is.
 Evaluation judged_agreement(const Evaluation& e, double agreement);
+
+/// Whether `failure` is judged_agreement's: the robot was fragile.
+bool is_fragile(std::string_view failure);
 
 /// Evaluates the batch one robot after the other in this process: by `fn`, and under the
 /// reference conditions by `reference` (without it, as the base class does).

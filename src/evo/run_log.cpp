@@ -4,6 +4,8 @@
 #include <set>
 #include <string>
 
+#include "evo/evaluator.h"
+
 namespace adam::evo {
 
 int distinct_bodies(const std::vector<Individual>& population) {
@@ -49,6 +51,11 @@ LogTotals totals(const std::vector<LogRow>& log) {
     t.verified += row.verified;
   }
   return t;
+}
+
+int count_fragile(const std::vector<Failure>& failures) {
+  return static_cast<int>(
+      std::count_if(failures.begin(), failures.end(), [](const Failure& f) { return is_fragile(f.reason); }));
 }
 
 }  // namespace adam::evo

@@ -58,6 +58,9 @@ struct LogTotals {
 
 LogTotals totals(const std::vector<LogRow>& log);
 
+/// How many of `failures` are verified robots found fragile (is_fragile).
+int count_fragile(const std::vector<Failure>& failures);
+
 /// The statistics columns of `population`; iteration, evaluations, invalid, failed and
 /// verified are left for the caller.
 LogRow summarize(const std::vector<Individual>& population);

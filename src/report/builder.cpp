@@ -50,6 +50,7 @@ RunFacts run_facts(const runs::RunFolder& f) {
   x.failed_evaluations = totals.failed;
   x.verify_top = state.config.verify_top;
   x.verified_robots = totals.verified;
+  x.fragile_robots = evo::count_fragile(state.failures);
   x.iterations = state.iteration;
   x.iterations_planned = state.config.iterations;
   x.population = state.config.population;

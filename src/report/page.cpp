@@ -55,7 +55,11 @@ Data summary(const ReportData& r) {
     facts.push_back(fact("Verified", format_count(f.verified_robots) + of_all + ", the children that would rank among the " +
                                          std::to_string(f.verify_top) +
                                          " best and the members that climbed among them: scored by the least distance of "
-                                         "their own and adam verify's episodes"));
+                                         "their own and adam verify's episodes" +
+                                         (f.fragile_robots > 0 ? "; " + format_count(f.fragile_robots) +
+                                                                     " of them fragile, their episodes too far apart, "
+                                                                     "and scored 0"
+                                                               : std::string())));
   }
   facts.push_back(fact("Started", format_utc(f.started)));
   facts.push_back(fact("Ended", f.ended.empty() ? "not finished" : format_utc(f.ended)));

@@ -36,6 +36,7 @@ struct RunFacts {
   int failed_evaluations = 0;
   int verify_top = 0;                ///< of the config: how many best the run kept verified
   int verified_robots = 0;           ///< that also ran the reference conditions
+  int fragile_robots = 0;            ///< of those, failed as fragile (evo::is_fragile)
   int iterations = 0;                ///< done
   int iterations_planned = 0;
   int population = 0;

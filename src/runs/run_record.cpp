@@ -48,6 +48,7 @@ std::string run_json(const evo::Evolution& run, const RunRecord& record) {
   j["invalid_children"] = totals.invalid;
   j["failed_evaluations"] = totals.failed;
   j["verified_robots"] = totals.verified;
+  j["fragile_robots"] = evo::count_fragile(state.failures);
   nlohmann::json b = nlohmann::json::object();
   for (const auto& base : record.baselines) b[base.name] = {{"fitness", base.fitness}, {"failure", base.failure}};
   j["baselines"] = b;

@@ -8,6 +8,7 @@
 #include <algorithm>
 
 #include "evo/config.h"
+#include "evo/run_log.h"
 #include "script/script.h"
 #include "sim/episode.h"
 #include "sim/verify.h"
@@ -127,6 +128,9 @@ TEST(SimEvaluator, AVerifiedRobotIsFragileWhereAdamVerifyWouldSayIt) {
   EXPECT_EQ(evo::judged_agreement(both, sim::kRobustRatio).failure,
             "fragile: its episodes went 0.740 to 1.000 m, the least under 0.75 of the farthest");
   EXPECT_EQ(evo::judged_agreement(both, sim::kRobustRatio).fitness, 0.0);
+  EXPECT_TRUE(evo::is_fragile(evo::judged_agreement(both, sim::kRobustRatio).failure));
+  EXPECT_FALSE(evo::is_fragile("blew up (under dt/4)"));
+  EXPECT_EQ(evo::count_fragile({{1, 7, "fragile: its episodes went"}, {2, 9, "blew up"}}), 1);
   EXPECT_EQ(evo::judged_agreement(both, 0.7), both);
   EXPECT_EQ(evo::judged_agreement(both, 0.0), both);
   // a robot that barely moves has no ratio to judge
