@@ -75,7 +75,7 @@ const std::vector<ConfigField>& config_fields() {
        0, 1, true, false, nullptr, nullptr, ADAM_WHOLE(protect_new_bodies)},
       {"robust_evaluations", "", "episodes per robot: the nominal one and the rest under a perturbed heading and friction, the first of them under ODE's exact solver (for robots of at most 12 bodies), the others under another solver seed; the fitness is the least distance",
        1, 16, true, false, nullptr, nullptr, ADAM_WHOLE(robust_evaluations)},
-      {"verify_agreement", "", "a verified robot whose least distance is under this fraction of the farthest of its episodes, and 2 cm or more short of it, is fragile: it fails and scores 0, as its distance is not its own; 0: none fails for it",
+      {"verify_agreement", "", "a verified robot with an episode under this fraction of its nominal distance, or over the nominal distance divided by it, 2 cm or more away, is fragile as adam verify says: it fails and scores 0, as its distance is not its own; 0: none fails for it",
        0, 1, false, false, nullptr, nullptr, ADAM_REAL(verify_agreement)},
       {"verify_top", "", "a child that would rank among this many best of the population and its batch, or a member that climbs among them, also runs adam verify's conditions, and its fitness is the least distance of all its episodes; 0: none does",
        0, 10000, true, false, nullptr, nullptr, ADAM_WHOLE(verify_top)},

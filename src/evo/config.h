@@ -67,9 +67,8 @@ struct Config {
   /// (Evaluator::evaluate_reference), and its fitness is the least distance of all its
   /// episodes; 0: no child does; in [0, 10000]
   int verify_top = 10;
-  /// a verified robot whose least distance is under this fraction of the farthest of all
-  /// its episodes is fragile and fails (judged_agreement); adam verify's robust ratio;
-  /// 0: none fails for it; in [0, 1]
+  /// a verified robot that `adam verify` would call fragile with this robust ratio fails
+  /// (judged_agreement); 0: none fails for it; in [0, 1]
   double verify_agreement = 0.75;
   // how evaluation is spread (process_pool.h); results do not depend on these, except
   // that an evaluation hitting the time limit scores 0

@@ -35,19 +35,27 @@ Evaluation sanitized(Evaluation e) {
 Evaluation least_of(const Evaluation& own, const Evaluation& reference) {
   if (!own.failure.empty()) return own;
   if (!reference.failure.empty()) return reference;
-  return {std::min(own.fitness, reference.fitness), "", std::max(farthest_of(own), farthest_of(reference))};
+  return {std::min(own.fitness, reference.fitness), "", std::max(farthest_of(own), farthest_of(reference)),
+          nominal_of(own)};
 }
 
 double farthest_of(const Evaluation& e) { return std::max(e.farthest, e.fitness); }
 
+double nominal_of(const Evaluation& e) { return e.nominal < 0 ? e.fitness : e.nominal; }
+
 Evaluation judged_agreement(const Evaluation& e, double agreement) {
-  const double farthest = farthest_of(e);
-  if (agreement <= 0 || !e.failure.empty() || e.fitness >= agreement * farthest || farthest - e.fitness < kAgreeDistance)
-    return e;
+  if (agreement <= 0 || !e.failure.empty()) return e;
+  const double nominal = nominal_of(e), least = e.fitness, farthest = farthest_of(e);
+  // as sim::verify judges each condition against the nominal distance, both ways
+  const bool low = least < agreement * nominal && nominal - least >= kAgreeDistance;
+  const bool high = farthest * agreement > nominal && farthest - nominal >= kAgreeDistance;
+  if (!low && !high) return e;
   return {0.0,
-          std::string(kFragile) + "its episodes went " + core::format_fixed(e.fitness, 3) + " to " + core::format_fixed(farthest, 3) +
-              " m, the least under " + core::format_fixed(agreement, 2) + " of the farthest",
-          farthest};
+          std::string(kFragile) + "its episodes went " + core::format_fixed(least, 3) + " to " +
+              core::format_fixed(farthest, 3) + " m against " + core::format_fixed(nominal, 3) +
+              " m nominal, outside " + core::format_fixed(agreement, 2) + " to " + core::format_fixed(1 / agreement, 2) +
+              " of it",
+          farthest, nominal};
 }
 
 bool is_fragile(std::string_view failure) { return failure.rfind(kFragile, 0) == 0; }

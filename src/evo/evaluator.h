@@ -17,6 +17,9 @@ struct Evaluation {
   /// m, the farthest distance of the episodes it combines (least_of); below `fitness`
   /// it means `fitness`, as for one episode
   double farthest = 0.0;
+  /// m, the distance of its first episode, the nominal one for a robot's own evaluation
+  /// (least_of keeps its first argument's); negative: `fitness`, as for one episode
+  double nominal = -1.0;
 
   bool operator==(const Evaluation&) const = default;
 };
@@ -69,21 +72,24 @@ Evaluation evaluate_guarded(const EvaluateOne& fn, const robot::Robot& robot);
 Evaluation sanitized(Evaluation evaluation);
 
 /// A robot's evaluation once it has also run the reference conditions: the least of the
-/// two distances and the farthest of both, or the first failure (its own, then the
-/// reference one).
+/// two distances, the farthest of both and the nominal distance of `own`, or the first
+/// failure (its own, then the reference one).
 Evaluation least_of(const Evaluation& own, const Evaluation& reference);
 
 /// The farthest distance `e` has seen: e.farthest, or its fitness when that is farther.
 double farthest_of(const Evaluation& e);
+/// The distance of e's first episode: e.nominal, or its fitness when that is negative.
+double nominal_of(const Evaluation& e);
 
 /// m: episodes closer than this agree whatever their ratio (a robot that barely moves has
 /// no meaningful ratio); sim::kAgreeDistance, the same tolerance for `adam verify`.
 inline constexpr double kAgreeDistance = 0.02;
 
-/// `e` once verified (Config::verify_agreement): a distance under `agreement` times the
-/// farthest of its episodes, and kAgreeDistance or more short of it, fails it as fragile,
-/// since a gait whose distance changes that much with the solver's conditions has no
-/// distance of its own; 0 leaves it as it is.
+/// `e` once verified (Config::verify_agreement): fragile, and failed, as `adam verify`
+/// would call it with `agreement` as its robust ratio: when its least distance is under
+/// `agreement` times the nominal one, or its farthest over the nominal one divided by
+/// `agreement`, kAgreeDistance or more away from it. A gait whose distance changes that
+/// much with the solver's conditions has no distance of its own. 0 leaves `e` as it is.
 Evaluation judged_agreement(const Evaluation& e, double agreement);
 
 /// Whether `failure` is judged_agreement's: the robot was fragile.

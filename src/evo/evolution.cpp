@@ -30,7 +30,7 @@ std::vector<Evaluation> evaluate_batch(Evaluator& evaluator, const std::vector<r
 
 // The children `which` (indices into the batch) also run the reference conditions; each
 // keeps the least of its two fitnesses, a failure under them fails it, and so does a
-// least distance under `agreement` times its farthest (judged_agreement).
+// distance that `adam verify` would call fragile at `agreement` (judged_agreement).
 void verify(Evaluator& evaluator, const std::vector<robot::Robot>& robots, const std::vector<std::size_t>& which,
             double agreement, std::vector<Evaluation>& results) {
   std::vector<robot::Robot> chosen;
@@ -105,7 +105,7 @@ int verify_members(Evaluator& evaluator, GaState& state, int iteration) {
     for (const std::size_t i : which) {
       all.push_back(robots.size());
       robots.push_back(population[i].robot);
-      results.push_back({population[i].fitness, population[i].failure, population[i].farthest});
+      results.push_back({population[i].fitness, population[i].failure, population[i].farthest, population[i].nominal});
     }
     verify(evaluator, robots, all, state.config.verify_agreement, results);
     for (std::size_t k = 0; k < which.size(); ++k) {
@@ -113,6 +113,7 @@ int verify_members(Evaluator& evaluator, GaState& state, int iteration) {
       member.fitness = results[k].fitness;
       member.failure = results[k].failure;
       member.farthest = farthest_of(results[k]);
+      member.nominal = nominal_of(results[k]);
       member.verified = true;
       if (!member.failure.empty()) state.failures.push_back({iteration, member.id, member.failure});
       // the lineage shows the fitness the member has now
@@ -182,6 +183,7 @@ const LogRow& Evolution::initialize(Evaluator& evaluator) {
                    results[i].failure};
     ind.verified = verified[i];
     ind.farthest = farthest_of(results[i]);
+    ind.nominal = nominal_of(results[i]);
     if (!ind.failure.empty()) {
       ++counts.failed;
       m_state.failures.push_back({0, ind.id, ind.failure});
@@ -233,7 +235,8 @@ const LogRow& Evolution::step(Evaluator& evaluator) {
   for (std::size_t k = 0; k < children.size(); ++k) {
     Child& child = children[k];
     Individual ind{next.next_id++, std::move(child.parents), child.op, iteration, std::move(child.robot),
-                   results[k].fitness, results[k].failure, child.body_born, verified[k], farthest_of(results[k])};
+                   results[k].fitness, results[k].failure, child.body_born, verified[k],
+                   farthest_of(results[k]), nominal_of(results[k])};
     if (child.replaced_invalid) ++invalid;
     if (!ind.failure.empty()) {
       ++failed;

@@ -37,6 +37,7 @@ struct Individual {
   int body_born = 0;                   ///< iteration at which its body (robot::same_body) first appeared
   bool verified = false;               ///< its fitness includes the reference conditions (Config::verify_top)
   double farthest = 0.0;               ///< m, the farthest distance of its episodes (evo::farthest_of)
+  double nominal = 0.0;                ///< m, the distance of its nominal episode (evo::nominal_of)
 
   bool operator==(const Individual&) const = default;
 };

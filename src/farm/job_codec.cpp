@@ -22,6 +22,7 @@ std::string encode_result(std::uint32_t index, const evo::Evaluation& evaluation
   out.f64(evaluation.fitness);
   out.str(evaluation.failure);
   out.f64(evaluation.farthest);
+  out.f64(evaluation.nominal);
   return out.bytes();
 }
 
@@ -48,6 +49,7 @@ std::optional<JobResult> decode_result(std::string_view bytes) {
   result.evaluation.fitness = in.f64();
   result.evaluation.failure = in.str();
   result.evaluation.farthest = in.f64();
+  result.evaluation.nominal = in.f64();
   if (!in.ok() || !in.at_end()) return std::nullopt;
   return result;
 }

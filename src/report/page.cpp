@@ -57,8 +57,8 @@ Data summary(const ReportData& r) {
                                          " best and the members that climbed among them: scored by the least distance of "
                                          "their own and adam verify's episodes" +
                                          (f.fragile_robots > 0 ? "; " + format_count(f.fragile_robots) +
-                                                                     " of them fragile, their episodes too far apart, "
-                                                                     "and scored 0"
+                                                                     " of them fragile, an episode too far from the "
+                                                                     "nominal one, and scored 0"
                                                                : std::string())));
   }
   facts.push_back(fact("Started", format_utc(f.started)));

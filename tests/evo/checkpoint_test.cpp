@@ -28,9 +28,10 @@ std::string as_older(std::string bytes, std::size_t dropped, std::uint32_t versi
   return bytes + sum.bytes();
 }
 
-// the population as a version without farthest distances reads it: each its fitness
+// the population as a version without farthest and nominal distances reads it: each its
+// fitness
 std::vector<Individual> without_farthest(std::vector<Individual> population) {
-  for (auto& ind : population) ind.farthest = ind.fitness;
+  for (auto& ind : population) ind.farthest = ind.nominal = ind.fitness;
   return population;
 }
 
@@ -155,9 +156,9 @@ TEST(Checkpoint, TheContextTravelsAndAVersion2CheckpointStillReads) {
   // without the empty context (4 bytes), robust_evaluations (4), one_frequency (4),
   // protect_new_bodies (4), the four members' body_born (4 each), verify_top (4) and each
   // log row's verified (4 each), smallest_scale (8), the members' verified flags (1 each),
-  // verify_agreement (8) and the members' farthest distances (8 each)
+  // verify_agreement (8) and the members' farthest and nominal distances (16 each)
   const auto read =
-      decode_checkpoint(as_older(encode_checkpoint(old), 52 + 4 * old.log.size() + 9 * old.population.size(), kCheckpointVersionWithoutContext));
+      decode_checkpoint(as_older(encode_checkpoint(old), 52 + 4 * old.log.size() + 17 * old.population.size(), kCheckpointVersionWithoutContext));
   ASSERT_TRUE(read.ok()) << core::format_all(read.diagnostics());
   EXPECT_TRUE(read->context.empty());
   EXPECT_EQ(read->config.robust_evaluations, 1);  // what a run of that version evaluated with
@@ -173,7 +174,7 @@ TEST(Checkpoint, AVersion4CheckpointDrewAFrequencyPerModule) {
   c.genes.one_frequency = 1;
   const GaState now = started(c, 53, eval, 1).state();
   const auto read =
-      decode_checkpoint(as_older(encode_checkpoint(now), 44 + 4 * now.log.size() + 9 * now.population.size(), kCheckpointVersionWithoutOneFrequency));
+      decode_checkpoint(as_older(encode_checkpoint(now), 44 + 4 * now.log.size() + 17 * now.population.size(), kCheckpointVersionWithoutOneFrequency));
   ASSERT_TRUE(read.ok()) << core::format_all(read.diagnostics());
   EXPECT_EQ(read->config.genes.one_frequency, 0);
   EXPECT_EQ(read->config.robust_evaluations, 3);
@@ -195,9 +196,9 @@ TEST(Checkpoint, BodyAgesTravelAndAVersion5CheckpointRankedByFitnessAlone) {
 
   // without protect_new_bodies (4 bytes), the 20 body_born (4 each), verify_top (4), the log
   // rows' verified (4 each), smallest_scale (8), the verified flags (1 each),
-  // verify_agreement (8) and the farthest distances (8 each)
+  // verify_agreement (8) and the farthest and nominal distances (16 each)
   const auto read =
-      decode_checkpoint(as_older(encode_checkpoint(now), 104 + 4 * now.log.size() + 9 * now.population.size(), kCheckpointVersionWithoutProtection));
+      decode_checkpoint(as_older(encode_checkpoint(now), 104 + 4 * now.log.size() + 17 * now.population.size(), kCheckpointVersionWithoutProtection));
   ASSERT_TRUE(read.ok()) << core::format_all(read.diagnostics());
   EXPECT_EQ(read->config.protect_new_bodies, 0);
   EXPECT_EQ(read->config.genes.one_frequency, now.config.genes.one_frequency);
@@ -217,9 +218,9 @@ TEST(Checkpoint, VerifyTopAndTheVerifiedCountTravelAndOlderCheckpointsVerifiedNo
   ASSERT_TRUE(std::any_of(now.log.begin(), now.log.end(), [](const LogRow& r) { return r.verified > 0; }));
   EXPECT_EQ(back->log, now.log);
   // without verify_top (4 bytes), the log rows' verified (4 each), smallest_scale (8), the
-  // verified flags (1 each), verify_agreement (8) and the farthest distances (8 each)
+  // verified flags (1 each), verify_agreement (8) and the farthest and nominal distances (16 each)
   const auto read =
-      decode_checkpoint(as_older(encode_checkpoint(now), 20 + 4 * now.log.size() + 9 * now.population.size(), kCheckpointVersionWithoutVerifyTop));
+      decode_checkpoint(as_older(encode_checkpoint(now), 20 + 4 * now.log.size() + 17 * now.population.size(), kCheckpointVersionWithoutVerifyTop));
   ASSERT_TRUE(read.ok()) << core::format_all(read.diagnostics());
   EXPECT_EQ(read->config.verify_top, 0);
   EXPECT_EQ(read->config.protect_new_bodies, now.config.protect_new_bodies);
@@ -227,7 +228,7 @@ TEST(Checkpoint, VerifyTopAndTheVerifiedCountTravelAndOlderCheckpointsVerifiedNo
   for (const auto& row : read->log) EXPECT_EQ(row.verified, 0);
   // a version 7 checkpoint had verify_top but no count of verified children
   const auto seven =
-      decode_checkpoint(as_older(encode_checkpoint(now), 16 + 4 * now.log.size() + 9 * now.population.size(), kCheckpointVersionWithoutVerified));
+      decode_checkpoint(as_older(encode_checkpoint(now), 16 + 4 * now.log.size() + 17 * now.population.size(), kCheckpointVersionWithoutVerified));
   ASSERT_TRUE(seven.ok()) << core::format_all(seven.diagnostics());
   EXPECT_EQ(seven->config.verify_top, 2);
   for (const auto& row : seven->log) EXPECT_EQ(row.verified, 0);
@@ -243,33 +244,36 @@ TEST(Checkpoint, SmallestScaleTravelsAndAVersion8CheckpointMutatedAtTheFullSigma
   EXPECT_EQ(back->config.mutation.smallest_scale, 0.1);
   EXPECT_TRUE(*back == now);
   // without smallest_scale (8 bytes), the members' verified flags (1 each),
-  // verify_agreement (8) and the farthest distances (8 each)
-  const auto eight = decode_checkpoint(as_older(encode_checkpoint(now), 16 + 9 * now.population.size(), kCheckpointVersionWithoutSmallestScale));
+  // verify_agreement (8) and the farthest and nominal distances (16 each)
+  const auto eight = decode_checkpoint(as_older(encode_checkpoint(now), 16 + 17 * now.population.size(), kCheckpointVersionWithoutSmallestScale));
   ASSERT_TRUE(eight.ok()) << core::format_all(eight.diagnostics());
   EXPECT_EQ(eight->config.mutation.smallest_scale, 1.0);
   EXPECT_EQ(eight->log, now.log);
   for (const auto& ind : eight->population) EXPECT_FALSE(ind.verified);
 }
 
-TEST(Checkpoint, TheAgreementAndFarthestDistancesTravelAndAVersion9CheckpointFailedNoneForIt) {
-  // the reference conditions go farther than the nominal ones, so farthest differs from fitness
+TEST(Checkpoint, TheAgreementAndTheDistancesItJudgesTravelAndAVersion9CheckpointFailedNoneForIt) {
+  // the reference conditions go farther than the nominal ones or less far, so the farthest
+  // and the nominal distances differ from the fitness
   FunctionEvaluator eval(analytic_fitness, one_part([](const robot::Robot& r) {
                            Evaluation e = analytic_fitness(r);
-                           e.fitness *= 1.2;
+                           e.fitness *= r.modules.size() % 2 == 0 ? 1.2 : 0.9;
                            return e;
                          }));
   Config c = small_config(6, 3);
-  c.verify_top = 3;
+  c.verify_top = 6;  // all of them
   c.verify_agreement = 0.5;
   const GaState now = started(c, 69, eval, 2).state();
   ASSERT_TRUE(std::any_of(now.population.begin(), now.population.end(),
                           [](const Individual& ind) { return ind.farthest > ind.fitness; }));
+  ASSERT_TRUE(std::any_of(now.population.begin(), now.population.end(),
+                          [](const Individual& ind) { return ind.nominal > ind.fitness; }));
   const auto back = decode_checkpoint(encode_checkpoint(now));
   ASSERT_TRUE(back.ok()) << core::format_all(back.diagnostics());
   EXPECT_EQ(back->config.verify_agreement, 0.5);
   EXPECT_TRUE(*back == now);
-  // without verify_agreement (8 bytes) and the farthest distances (8 each)
-  const auto nine = decode_checkpoint(as_older(encode_checkpoint(now), 8 + 8 * now.population.size(), kCheckpointVersionWithoutAgreement));
+  // without verify_agreement (8 bytes) and the farthest and nominal distances (16 each)
+  const auto nine = decode_checkpoint(as_older(encode_checkpoint(now), 8 + 16 * now.population.size(), kCheckpointVersionWithoutAgreement));
   ASSERT_TRUE(nine.ok()) << core::format_all(nine.diagnostics());
   EXPECT_EQ(nine->config.verify_agreement, 0.0);
   EXPECT_EQ(nine->config.mutation.smallest_scale, now.config.mutation.smallest_scale);

@@ -270,12 +270,13 @@ TEST(Evolution, ChildrenThatWouldRankAmongTheBestAlsoRunTheReferenceConditions) 
   ASSERT_TRUE(run.ok());
   const auto own_of = [](const robot::Robot& r) { return analytic_fitness(r).fitness; };
   // a robot's fitness once verified: the least of both, or the failure, or fragile when
-  // the least is under verify_agreement (0.75) times the farthest and 2 cm or more short of it
+  // the reference distance is under verify_agreement (0.75) times its own, the nominal
+  // one, and 2 cm or more short of it (it is never farther here)
   const auto least = [&](const robot::Robot& r) {
     const Evaluation ref = Recording::reference_of(r);
     if (!ref.failure.empty()) return ref;
-    const double lo = std::min(own_of(r), ref.fitness), hi = std::max(own_of(r), ref.fitness);
-    return lo < 0.75 * hi && hi - lo >= 0.02 ? Evaluation{0.0, "fragile"} : Evaluation{lo, ""};
+    const double own = own_of(r), lo = std::min(own, ref.fitness);
+    return lo < 0.75 * own && own - lo >= 0.02 ? Evaluation{0.0, "fragile"} : Evaluation{lo, ""};
   };
   // the reason without its figures
   const auto kind_of = [](const std::string& failure) { return failure.substr(0, failure.find(':')); };

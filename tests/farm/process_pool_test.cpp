@@ -414,7 +414,7 @@ TEST(JobCodec, JobsAndResultsReadBackExactlyAndMalformedOnesAreRefused) {
   bad[8] = static_cast<char>(0x80);  // a part number beyond what an int holds
   EXPECT_FALSE(decode_job(bad).has_value());
 
-  const Evaluation e{0.1 + 0.2, "worker crashed (signal 11)", 0.7 + 0.1};
+  const Evaluation e{0.1 + 0.2, "worker crashed (signal 11)", 0.7 + 0.1, 0.4 + 0.2};
   const std::string result = encode_result(3, e);
   const auto read = decode_result(result);
   ASSERT_TRUE(read.has_value());

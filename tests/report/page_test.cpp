@@ -123,7 +123,7 @@ TEST(Page, SaysHowManyRobotsWereVerifiedWhenTheRunDid) {
   EXPECT_NE(html.find("122 (5.0 %), the children that would rank among the 10 best and the members that climbed"), std::string::npos) << "122 of 2,440";
   EXPECT_EQ(html.find("of them fragile"), std::string::npos);
   d.run.fragile_robots = 31;
-  EXPECT_NE(render(d).find(" episodes; 31 of them fragile, their episodes too far apart, and scored 0"),
+  EXPECT_NE(render(d).find(" episodes; 31 of them fragile, an episode too far from the nominal one, and scored 0"),
             std::string::npos);
 }
 

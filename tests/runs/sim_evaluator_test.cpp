@@ -55,8 +55,9 @@ TEST(SimEvaluator, KEvaluationsScoreTheLeastOfTheirDistances) {
   EXPECT_NE(*std::min_element(distances.begin(), distances.end()),
             *std::max_element(distances.begin(), distances.end()));
   EXPECT_EQ(sim_evaluator(short_settings(), 4)(robot).fitness, least);
-  // and they keep the farthest, which verify_agreement compares with
+  // and they keep the farthest and the nominal one, which verify_agreement compares
   EXPECT_EQ(sim_evaluator(short_settings(), 4)(robot).farthest, *std::max_element(distances.begin(), distances.end()));
+  EXPECT_EQ(sim_evaluator(short_settings(), 4)(robot).nominal, distances.front());
   // the first conditions of a longer evaluation are those of a shorter one
   const auto two = robust_conditions(robot, 2);
   EXPECT_EQ(sim::condition_name(two[1]), sim::condition_name(conditions[1]));
@@ -106,6 +107,11 @@ TEST(SimEvaluator, TheReferenceEvaluationIsTheLeastDistanceOfVerifysConditions) 
   EXPECT_EQ(e.fitness, least);
   EXPECT_EQ(e.farthest, farthest);
   EXPECT_LT(least, farthest);  // or the line above would show nothing
+  // judged as adam verify judges it
+  const evo::Evaluation judged =
+      evo::judged_agreement(evo::least_of(sim_evaluator(short_settings(), 1)(robot), e), sim::kRobustRatio);
+  EXPECT_EQ(judged.nominal, v.nominal);
+  EXPECT_EQ(evo::is_fragile(judged.failure), !v.robust);
 
   sim::Settings wild = short_settings();  // as above: the hinges fly past their stops
   wild.motor_stiffness = 100;
@@ -119,20 +125,23 @@ TEST(SimEvaluator, TheReferenceEvaluationIsTheLeastDistanceOfVerifysConditions) 
 }
 
 TEST(SimEvaluator, AVerifiedRobotIsFragileWhereAdamVerifyWouldSayIt) {
-  // the same ratio, so that a robot evolution keeps passes `adam verify`: every distance
-  // within verify_agreement of the farthest is within kRobustRatio of the nominal one
+  // the same ratio and tolerance, so that a robot evolution keeps passes `adam verify`
   EXPECT_EQ(evo::Config{}.verify_agreement, sim::kRobustRatio);
   EXPECT_EQ(evo::kAgreeDistance, sim::kAgreeDistance);
   const evo::Evaluation both = evo::least_of({1.0, ""}, {0.74, "", 0.9});
   EXPECT_EQ(both.farthest, 1.0);
+  EXPECT_EQ(both.nominal, 1.0);  // the own evaluation's
   EXPECT_EQ(evo::judged_agreement(both, sim::kRobustRatio).failure,
-            "fragile: its episodes went 0.740 to 1.000 m, the least under 0.75 of the farthest");
+            "fragile: its episodes went 0.740 to 1.000 m against 1.000 m nominal, outside 0.75 to 1.33 of it");
   EXPECT_EQ(evo::judged_agreement(both, sim::kRobustRatio).fitness, 0.0);
   EXPECT_TRUE(evo::is_fragile(evo::judged_agreement(both, sim::kRobustRatio).failure));
   EXPECT_FALSE(evo::is_fragile("blew up (under dt/4)"));
   EXPECT_EQ(evo::count_fragile({{1, 7, "fragile: its episodes went"}, {2, 9, "blew up"}}), 1);
   EXPECT_EQ(evo::judged_agreement(both, 0.7), both);
   EXPECT_EQ(evo::judged_agreement(both, 0.0), both);
+  // too far is fragile too, as for adam verify
+  EXPECT_TRUE(evo::is_fragile(evo::judged_agreement(evo::least_of({1.0, ""}, {0.9, "", 1.34}), 0.75).failure));
+  EXPECT_EQ(evo::judged_agreement(evo::least_of({1.0, ""}, {0.9, "", 1.33}), 0.75).failure, "");
   // a robot that barely moves has no ratio to judge
   const evo::Evaluation still = evo::least_of({0.001, ""}, {0.019, ""});
   EXPECT_EQ(evo::judged_agreement(still, sim::kRobustRatio), still);

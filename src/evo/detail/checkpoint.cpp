@@ -231,7 +231,10 @@ std::string encode_checkpoint(const GaState& s) {
   payload.f64(s.config.mutation.smallest_scale);
   for (const auto& ind : s.population) payload.u8(ind.verified ? 1 : 0);
   payload.f64(s.config.verify_agreement);
-  for (const auto& ind : s.population) payload.f64(ind.farthest);
+  for (const auto& ind : s.population) {
+    payload.f64(ind.farthest);
+    payload.f64(ind.nominal);
+  }
 
   core::ByteWriter out;
   out.raw(kMagic);
@@ -298,7 +301,10 @@ core::Result<GaState> decode_checkpoint(std::string_view bytes, const std::strin
   }
   const bool current = version >= kCheckpointVersion;
   s.config.verify_agreement = current ? in.f64() : 0.0;
-  for (auto& ind : s.population) ind.farthest = current ? in.f64() : ind.fitness;
+  for (auto& ind : s.population) {
+    ind.farthest = current ? in.f64() : ind.fitness;
+    ind.nominal = current ? in.f64() : ind.fitness;
+  }
   if (!in.ok() || !in.at_end()) return refuse("its contents are malformed");
   const core::Diagnostics config_problems = validate(s.config);
   if (!config_problems.empty()) return refuse("its config is invalid: " + config_problems.front().message);

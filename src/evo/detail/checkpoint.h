@@ -7,7 +7,8 @@
 //                 robust_evaluations, genes.one_frequency, protect_new_bodies, each
 //                 member's body_born, verify_top, then each log row's verified,
 //                 mutation.smallest_scale, then each member's verified flag,
-//                 verify_agreement, then each member's farthest (version 2
+//                 verify_agreement, then each member's farthest and nominal distances
+//                 (version 2
 //                 had no context, read as empty; versions 2 and 3 had no
 //                 robust_evaluations, read as 1: one episode per robot; versions 2 to 4
 //                 had no one_frequency, read as 0: a frequency per module;
@@ -20,7 +21,7 @@
 //                 the reference conditions after the next iteration, which leaves the
 //                 fitness of one verified at its birth as it was; versions 2 to 9 had
 //                 no verify_agreement, read as 0: no robot fails for it, and no
-//                 farthest distances, read as the member's fitness)
+//                 farthest or nominal distances, read as the member's fitness)
 //   checksum      u64, FNV-1a of everything before it
 // Doubles are stored as bit patterns, so a restored run continues bit for bit. Anything
 // that does not check out (magic, version, size, checksum, then the contents) is refused
