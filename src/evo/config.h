@@ -68,8 +68,9 @@ struct Config {
   /// episodes; 0: no child does; in [0, 10000]
   int verify_top = 10;
   /// a verified robot that `adam verify` would call fragile with this robust ratio fails
-  /// (judged_agreement); 0: none fails for it; in [0, 1]
-  double verify_agreement = 0.75;
+  /// (judged_agreement; 0.75 is sim::kRobustRatio); 0: none fails for it, the default
+  /// until it costs less distance than it did (docs/physics.md, section 7); in [0, 1]
+  double verify_agreement = 0.0;
   // how evaluation is spread (process_pool.h); results do not depend on these, except
   // that an evaluation hitting the time limit scores 0
   int workers = 0;                  ///< evaluation processes, in [0, 256]; 0 = one per core

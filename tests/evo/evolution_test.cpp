@@ -265,6 +265,7 @@ TEST(Evolution, ChildrenThatWouldRankAmongTheBestAlsoRunTheReferenceConditions) 
   Config c = small_config(12, 8);
   c.verify_top = 3;
   c.max_random_modules = 9;
+  c.verify_agreement = 0.75;  // adam verify's robust ratio
   Recording eval;
   auto run = Evolution::create(c, 3);
   ASSERT_TRUE(run.ok());
@@ -280,7 +281,6 @@ TEST(Evolution, ChildrenThatWouldRankAmongTheBestAlsoRunTheReferenceConditions) 
   };
   // the reason without its figures
   const auto kind_of = [](const std::string& failure) { return failure.substr(0, failure.find(':')); };
-  ASSERT_EQ(c.verify_agreement, 0.75);
 
   int lowered = 0, failed = 0, fragile = 0, passed_over = 0, climbed = 0;
   std::vector<Individual> before;

@@ -125,8 +125,7 @@ TEST(SimEvaluator, TheReferenceEvaluationIsTheLeastDistanceOfVerifysConditions) 
 }
 
 TEST(SimEvaluator, AVerifiedRobotIsFragileWhereAdamVerifyWouldSayIt) {
-  // the same ratio and tolerance, so that a robot evolution keeps passes `adam verify`
-  EXPECT_EQ(evo::Config{}.verify_agreement, sim::kRobustRatio);
+  // the same tolerance, so that at kRobustRatio a robot evolution keeps passes `adam verify`
   EXPECT_EQ(evo::kAgreeDistance, sim::kAgreeDistance);
   const evo::Evaluation both = evo::least_of({1.0, ""}, {0.74, "", 0.9});
   EXPECT_EQ(both.farthest, 1.0);
