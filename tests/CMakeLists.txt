@@ -69,7 +69,7 @@ adam_test(media_tests media/scene_test.cpp media/movie_test.cpp media/views_test
 
 set(ADAM_TEST_LIBS adam_runs)
 adam_test(runs_tests runs/config_test.cpp runs/saved_robots_test.cpp runs/experiment_test.cpp
-  runs/summary_runs_test.cpp runs/sim_evaluator_test.cpp runs/trajectory_csv_test.cpp)
+  runs/summary_runs_test.cpp runs/sim_evaluator_test.cpp runs/trajectory_csv_test.cpp runs/baselines_test.cpp)
 
 # the app tests read pictures back with video/png.h; their in-process commands open the
 # plugins beside the test executable
