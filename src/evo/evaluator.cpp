@@ -41,7 +41,7 @@ Evaluation least_of(const Evaluation& own, const Evaluation& reference) {
 
 double farthest_of(const Evaluation& e) { return std::max(e.farthest, e.fitness); }
 
-double nominal_of(const Evaluation& e) { return e.nominal < 0 ? e.fitness : e.nominal; }
+double nominal_of(const Evaluation& e) { return std::max(e.nominal, e.fitness); }
 
 Evaluation judged_agreement(const Evaluation& e, double agreement) {
   if (agreement <= 0 || !e.failure.empty()) return e;

@@ -18,8 +18,9 @@ struct Evaluation {
   /// it means `fitness`, as for one episode
   double farthest = 0.0;
   /// m, the distance of its first episode, the nominal one for a robot's own evaluation
-  /// (least_of keeps its first argument's); negative: `fitness`, as for one episode
-  double nominal = -1.0;
+  /// (least_of keeps its first argument's); never below the least, so below `fitness` it
+  /// means `fitness`, as for one episode
+  double nominal = 0.0;
 
   bool operator==(const Evaluation&) const = default;
 };
@@ -78,7 +79,7 @@ Evaluation least_of(const Evaluation& own, const Evaluation& reference);
 
 /// The farthest distance `e` has seen: e.farthest, or its fitness when that is farther.
 double farthest_of(const Evaluation& e);
-/// The distance of e's first episode: e.nominal, or its fitness when that is negative.
+/// The distance of e's first episode: e.nominal, or its fitness when that is farther.
 double nominal_of(const Evaluation& e);
 
 /// m: episodes closer than this agree whatever their ratio (a robot that barely moves has

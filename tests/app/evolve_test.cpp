@@ -65,11 +65,7 @@ TEST_F(Evolve, WritesACompleteRunFolder) {
   EXPECT_EQ(j["robust_evaluations"], 3);  // the default
   EXPECT_EQ(j["verify_top"], 2);          // the tiny config's
   EXPECT_GE(j["verified_robots"].get<int>(), 2);  // at least the first population's two best
-  const std::string failures = read_file(dir + "/failures.csv");
-  std::size_t fragile = 0;
-  for (std::size_t at = failures.find("\"fragile: "); at != std::string::npos; at = failures.find("\"fragile: ", at + 1))
-    ++fragile;
-  EXPECT_EQ(j["fragile_robots"].get<std::size_t>(), fragile);
+  EXPECT_EQ(j["fragile_robots"], 0);  // verify_agreement is off by default (counted: Evolution, Page tests)
   // the hall of fame verified: one verdict per robot, in the shape the report reads
   ASSERT_EQ(j["hall_of_fame"].size(), 10u);
   for (std::size_t i = 0; i < 10; ++i) {
